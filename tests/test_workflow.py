@@ -182,7 +182,7 @@ def test_tiny_study_outputs(tiny):
     import xarray as xr
 
     for run in TINY_RUNS:
-        with xr.open_dataset(tiny / run / "trajectory.nc") as ds:
+        with xr.open_dataset(tiny / run / "trajectory.nc", decode_times=False) as ds:
             assert ds.sizes["particle"] == 40 and ds.sizes["time"] == 4
             assert float(ds["time"][-1]) == pytest.approx(0.3)
             assert ds.attrs["counter.steps"] > 0

@@ -45,7 +45,8 @@ def read_trajectory(path):
     if not path.is_file():
         raise ConfigError(f"{path}: trajectory file not found")
     try:
-        with xr.open_dataset(path) as ds:
+        # decode_times=False: time stays elapsed seconds (its units name a nominal date)
+        with xr.open_dataset(path, decode_times=False) as ds:
             ds = ds.load()
     except Exception as error:  # netCDF4/h5py raise OSError, ValueError, RuntimeError...
         raise ConfigError(

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from claysed.engine.config import RunConfig
+from claysed.engine.config import _RANGES, RunConfig
 from claysed.errors import ConfigError
 
 
@@ -157,6 +157,13 @@ def read_initial_csv(config: RunConfig) -> InitialState:
         raise ConfigError(f"particles.initial_state_csv {path!r}: every diameter must be positive")
     if "surface_potential" in table:
         potential = table["surface_potential"].to_numpy(float)
+        low, high, _ = _RANGES["physics.surface_potential"]
+        outside = np.flatnonzero((potential < low) | (potential > high))
+        if outside.size:
+            raise ConfigError(
+                f"particles.initial_state_csv {path!r}: surface_potential of particle(s) {outside[:10].tolist()} "
+                f"is outside the allowed range [{low:g}, {high:g}] V (as physics.surface_potential)"
+            )
     else:
         potential = np.full_like(radius, config.physics.surface_potential)
     d = config.domain

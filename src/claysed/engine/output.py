@@ -10,6 +10,7 @@ that the analysis reads.  Units are CF/UDUNITS strings.
 from __future__ import annotations
 
 import os
+from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,22 @@ import xarray as xr
 
 from claysed import __version__, quantities
 from claysed.engine.run import METHOD, Trajectory
+
+# The CF version the trajectory follows; tests/test_reliability_output.py checks each file
+# written against this version's suite of the IOOS compliance-checker.
+CONVENTIONS = "CF-1.11"
+
+# CF requires a coordinate named time to be a date: "<unit> since <reference date>".  The
+# simulated time is elapsed seconds from the start of the run, so the reference date is
+# nominal.  Readers that want plain seconds open the file with decode_times=False
+# (claysed.analysis.read_trajectory does); xarray's default decodes datetime64 values.
+TIME_UNITS = "seconds since 1970-01-01 00:00:00"
+TIME_ATTRS = {
+    "units": TIME_UNITS, "calendar": "standard", "units_metadata": "leap_seconds: none",
+    "standard_name": "time", "axis": "T",
+    "long_name": "simulated time since the start of the run",
+    "comment": "elapsed simulated seconds; the reference date is nominal (CF requires one)",
+}
 
 _PARAMETER_UNITS = {
     "physics.ionic_strength": "mol/L", "physics.surface_potential": "V", "physics.hamaker_constant": "J",
@@ -50,15 +67,15 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
             "surface_potential": (("particle",), traj.initial.surface_potential, quantities.attrs("surface_potential")),
         },
         coords={
-            "time": ("time", traj.times, {"units": "s", "long_name": "simulated time", "standard_name": "time",
-                                           "axis": "T"}),
+            "time": ("time", traj.times, TIME_ATTRS),
             "particle": ("particle", np.arange(n, dtype=np.int32), {"long_name": "particle index", "units": "1"}),
         },
     )
     attrs = {
-        "Conventions": "CF-1.8",
+        "Conventions": CONVENTIONS,
         "title": "claysed trajectory: kaolinite particles settling with DLVO forces",
         "source": f"claysed {__version__}",
+        "history": f"{datetime.now(timezone.utc).strftime('%Y-%m-%dT%H:%M:%SZ')} claysed {__version__} simulate",
         "claysed_version": __version__,
         "method": METHOD,
         "seed": cfg.seed,
@@ -87,6 +104,8 @@ def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars}
+    # CF 2.5.1: coordinate variables must not have a _FillValue (xarray adds NaN to floats)
+    encoding.update({name: {"_FillValue": None} for name in ds.coords})
     try:
         ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=encoding)
         os.replace(tmp, path)
