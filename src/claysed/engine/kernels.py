@@ -69,8 +69,8 @@ CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY = 0, 1, 2
 
 @numba.njit(cache=True)
 def min_image(dx, box_w, periodic):
-    if periodic:
-        return dx - box_w * math.floor(dx / box_w + 0.5)
+    if periodic:  # 1 / box_w is hoisted out of the callers' loops; a division is not
+        return dx - box_w * math.floor(dx * (1.0 / box_w) + 0.5)
     return dx
 
 
@@ -156,11 +156,20 @@ def build_neighbours(x, y, radius, label, box_w, periodic, reach):
 
 
 @numba.njit(cache=True)
-def cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility):
+def cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility, singletons):
     """Per cluster (indexed by its label): drag sum, drag centre, rotational drag; per
     particle: the mobility bound 1/zeta_c + rho^2/xi_c of its contact points (0 if the
-    cluster is deposited)."""
+    cluster is deposited).  ``singletons``: every cluster is one particle (no bonds yet),
+    whose drag centre is its own centre."""
     n = x.size
+    if singletons:
+        for i in range(n):
+            czeta[i] = zeta[i]
+            cx[i] = x[i]
+            cy[i] = y[i]
+            cxi[i] = rot_drag[i]
+            mobility[i] = 1.0 / zeta[i] if mobile[i] else 0.0
+        return
     for i in range(n):
         czeta[i] = 0.0
         cx[i] = 0.0
@@ -204,59 +213,83 @@ def _no_barrier_inside(gap, r1, r2, psi1, psi2, params, flags):
 
 
 @numba.njit(cache=True)
-def pair_forces(x, y, radius, psi, label, mobility, start, idx, params, flags,
-                fx, fy, pair_gap, capture):
-    """Accumulate pair forces into fx, fy (which must hold the external forces already).
+def transpose_neighbours(start, idx):
+    """For each particle j, the listed pairs (i, j) with i < j, as CSR arrays
+    (tstart[n+1], tpair) of pair indices into ``idx``, in increasing i."""
+    n = start.size - 1
+    tstart = np.zeros(n + 1, np.int64)
+    for t in range(idx.size):
+        tstart[idx[t] + 1] += 1
+    for j in range(n):
+        tstart[j + 1] += tstart[j]
+    fill = tstart[:-1].copy()
+    tpair = np.empty(idx.size, np.int64)
+    for i in range(n):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            tpair[fill[j]] = t
+            fill[j] += 1
+    return tstart, tpair
 
-    Writes each listed pair's gap into ``pair_gap`` and flags pairs that bond now in
-    ``capture`` (CAPTURE_PRIMARY or CAPTURE_SECONDARY).  Returns (largest relaxation rate,
-    number of captures, smallest gap, i, j of that gap)."""
-    n = x.size
+
+@numba.njit(cache=True)
+def _pair_rows(lo, hi, x, y, radius, psi, label, mobility, start, idx, params, flags,
+               fx, fy, capture, pfx, pfy):
+    """Rows lo..hi-1 of the half list: add the force on i of each listed pair (i, j) to
+    fx[i], fy[i] and store the force on j in pfx[t], pfy[t] (gathered by
+    :func:`_gather_rows`).  Returns (largest relaxation rate, captures, smallest gap, its
+    pair index or -1)."""
     box_w = params[P_BOX_W]
     periodic = flags[F_PERIODIC] == 1
     cutoff = params[P_CUTOFF]
     capture_gap = params[P_CAPTURE]
     bonding = flags[F_BONDING] == 1
     need_slope = bonding or params[P_DT_FIXED] == 0.0
+    # locals, not params[] reads: the stores into fx, fy would otherwise force a reload per pair
+    kappa, eps_dl, vt, hamaker = params[P_KAPPA], params[P_EPS_DL], params[P_VT], params[P_HAMAKER]
+    born_gap, born_k, secondary_rate = params[P_BORN_GAP], params[P_BORN_K], params[P_SECONDARY_RATE]
+    dl_model, vdw_model = flags[F_DL_MODEL], flags[F_VDW_MODEL]
     max_rate = 0.0
     num_capture = 0
     min_gap = np.inf
-    min_i, min_j = -1, -1
-    for i in range(n):
+    min_t = -1
+    for i in range(lo, hi):
         for t in range(start[i], start[i + 1]):
             j = idx[t]
             capture[t] = 0
+            pfx[t] = 0.0
+            pfy[t] = 0.0
+            if label[i] == label[j] or mobility[i] + mobility[j] == 0.0:
+                continue
             dx = min_image(x[j] - x[i], box_w, periodic)
             dy = y[j] - y[i]
-            dist = math.sqrt(dx * dx + dy * dy)
+            dist_sq = dx * dx + dy * dy
+            outer = radius[i] + radius[j] + cutoff
+            if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
+                continue
+            dist = math.sqrt(dist_sq)
             gap = dist - radius[i] - radius[j]
-            pair_gap[t] = gap
-            if label[i] == label[j] or mobility[i] + mobility[j] == 0.0 or gap >= cutoff:
+            if gap >= cutoff:
                 continue
             if gap < min_gap:
-                min_gap, min_i, min_j = gap, i, j
-            f = pair_force(gap, radius[i], radius[j], psi[i], psi[j], params[P_KAPPA], params[P_EPS_DL],
-                           params[P_VT], params[P_HAMAKER], params[P_BORN_GAP], params[P_BORN_K],
-                           flags[F_DL_MODEL], flags[F_VDW_MODEL])
+                min_gap, min_t = gap, t
+            f = pair_force(gap, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
             # f > 0 repels: pushes j away from i along the line of centres
-            ux, uy = dx / dist, dy / dist
-            fx[i] -= f * ux
-            fy[i] -= f * uy
-            fx[j] += f * ux
-            fy[j] += f * uy
+            f_over_dist = f / dist
+            fx_ij, fy_ij = f_over_dist * dx, f_over_dist * dy
+            fx[i] -= fx_ij
+            fy[i] -= fy_ij
+            pfx[t] = fx_ij
+            pfy[t] = fy_ij
             if not need_slope:  # fixed-step mode without bonding: no step control to feed
                 continue
             # stiffness |dF/dgap| by a central difference of the same law
             h = 1e-3 * max(gap, 1e-10)
-            fp = pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], params[P_KAPPA], params[P_EPS_DL],
-                            params[P_VT], params[P_HAMAKER], params[P_BORN_GAP], params[P_BORN_K],
-                            flags[F_DL_MODEL], flags[F_VDW_MODEL])
-            fm = pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], params[P_KAPPA], params[P_EPS_DL],
-                            params[P_VT], params[P_HAMAKER], params[P_BORN_GAP], params[P_BORN_K],
-                            flags[F_DL_MODEL], flags[F_VDW_MODEL])
+            fp = pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
+            fm = pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
             slope = (fp - fm) / (2.0 * h)
             rate = abs(slope) * (mobility[i] + mobility[j])
-            if (bonding and gap >= capture_gap and slope < 0.0 and rate > params[P_SECONDARY_RATE]
+            if (bonding and gap >= capture_gap and slope < 0.0 and rate > secondary_rate
                     and abs(f) < -_ZERO_TOLERANCE * slope * gap):
                 capture[t] = CAPTURE_SECONDARY
                 num_capture += 1
@@ -266,7 +299,75 @@ def pair_forces(x, y, radius, psi, label, mobility, start, idx, params, flags,
             if bonding and gap < capture_gap and _no_barrier_inside(gap, radius[i], radius[j], psi[i], psi[j], params, flags):
                 capture[t] = CAPTURE_PRIMARY
                 num_capture += 1
+    return max_rate, num_capture, min_gap, min_t
+
+
+@numba.njit(cache=True)
+def _gather_rows(lo, hi, tstart, tpair, pfx, pfy, fx, fy):
+    """Add to fx[j], fy[j] (j in lo..hi-1) the forces stored by :func:`_pair_rows` for
+    the pairs (i, j), i < j, in increasing i."""
+    for j in range(lo, hi):
+        for s in range(tstart[j], tstart[j + 1]):
+            t = tpair[s]
+            fx[j] += pfx[t]
+            fy[j] += pfy[t]
+
+
+@numba.njit(cache=True, parallel=True)
+def _pair_forces_chunked(bounds, x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
+                         fx, fy, capture, pfx, pfy):
+    """:func:`_pair_rows` then :func:`_gather_rows` over the row ranges ``bounds[c]..bounds[c+1]``
+    in parallel; per-chunk results reduced in chunk order."""
+    nchunks = bounds.size - 1
+    rates = np.zeros(nchunks)
+    counts = np.zeros(nchunks, np.int64)
+    gaps = np.empty(nchunks)
+    where = np.empty(nchunks, np.int64)
+    for c in numba.prange(nchunks):
+        rates[c], counts[c], gaps[c], where[c] = _pair_rows(bounds[c], bounds[c + 1], x, y, radius, psi, label,
+                                                            mobility, start, idx, params, flags, fx, fy,
+                                                            capture, pfx, pfy)
+    for c in numba.prange(nchunks):
+        _gather_rows(bounds[c], bounds[c + 1], tstart, tpair, pfx, pfy, fx, fy)
+    max_rate, num_capture, min_gap, min_t = 0.0, 0, np.inf, -1
+    for c in range(nchunks):
+        max_rate = max(max_rate, rates[c])
+        num_capture += counts[c]
+        if gaps[c] < min_gap:
+            min_gap, min_t = gaps[c], where[c]
+    return max_rate, num_capture, min_gap, min_t
+
+
+@numba.njit(cache=True)
+def pair_forces(x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
+                fx, fy, capture, pfx, pfy, bounds):
+    """Accumulate pair forces into fx, fy (which must hold the external forces already).
+
+    Flags pairs that bond now in ``capture`` (CAPTURE_PRIMARY or CAPTURE_SECONDARY); ``pfx``, ``pfy`` (one per pair) are
+    scratch.  ``bounds`` (int64[chunks+1], from 0 to n) splits the rows into chunks that run
+    in parallel when there is more than one.  Each particle's force is summed by one
+    thread in a fixed order (its own row, then its column in increasing i), so the result
+    is bit-identical for any chunking and thread count.  Returns (largest relaxation rate,
+    number of captures, smallest gap, i, j of that gap)."""
+    n = x.size
+    if bounds.size > 2:
+        max_rate, num_capture, min_gap, min_t = _pair_forces_chunked(
+            bounds, x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
+            fx, fy, capture, pfx, pfy)
+    else:
+        max_rate, num_capture, min_gap, min_t = _pair_rows(0, n, x, y, radius, psi, label, mobility, start, idx,
+                                                           params, flags, fx, fy, capture, pfx, pfy)
+        _gather_rows(0, n, tstart, tpair, pfx, pfy, fx, fy)
+    min_i, min_j = -1, -1
+    if min_t >= 0:
+        min_i = np.searchsorted(start, min_t, side="right") - 1
+        min_j = idx[min_t]
     return max_rate, num_capture, min_gap, min_i, min_j
+
+
+def chunk_bounds(n: int, chunks: int) -> np.ndarray:
+    """Row ranges of ``chunks`` nearly equal parts of 0..n (int64[chunks+1])."""
+    return np.linspace(0, n, max(1, min(chunks, n)) + 1).round().astype(np.int64)
 
 
 @numba.njit(cache=True)
@@ -278,7 +379,7 @@ def external_forces(weight, fx, fy):
 
 
 @numba.njit(cache=True)
-def enforce_walls(x, y, radius, label, mobile, params, flags, push):
+def enforce_walls(x, y, radius, label, mobile, params, flags, push, singletons):
     """Hard, frictionless walls: translate every mobile cluster that crossed a side wall
     (``side_boundary: wall``), the top wall (``top_boundary: wall``) or, without bonding,
     the floor, back until its outermost member touches the wall.  A wall held as a
@@ -290,6 +391,16 @@ def enforce_walls(x, y, radius, label, mobile, params, flags, push):
     if not (side or top or floor):
         return
     box_w, box_h = params[P_BOX_W], params[P_BOX_H]
+    if singletons:
+        for i in range(n):
+            if mobile[i]:
+                if side:
+                    x[i] += max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0)
+                if floor or top:
+                    low = max(radius[i] - y[i], 0.0) if floor else 0.0
+                    high = max(y[i] + radius[i] - box_h, 0.0) if top else 0.0
+                    y[i] += low - high
+        return
     for i in range(4 * n):
         push[i] = 0.0
     for i in range(n):  # push[4c..4c+3]: largest overlap with left, right, floor, top wall
@@ -309,10 +420,18 @@ def enforce_walls(x, y, radius, label, mobile, params, flags, push):
 
 
 @numba.njit(cache=True)
-def cluster_velocities(x, y, label, mobile, cx, cy, czeta, cxi, fx, fy, cfx, cfy, ctq, vx, vy):
+def cluster_velocities(x, y, label, mobile, cx, cy, czeta, cxi, fx, fy, cfx, cfy, ctq, vx, vy, singletons):
     """Rigid-body velocities: V_c = F_c / zeta_c, omega_c = T_c / xi_c, and each
     particle's velocity V_c + omega_c x rho_i (zero for deposited clusters)."""
     n = x.size
+    if singletons:  # no lever arms: no torque
+        for i in range(n):
+            cfx[i] = fx[i]
+            cfy[i] = fy[i]
+            ctq[i] = 0.0
+            vx[i] = fx[i] / czeta[i] if mobile[i] else 0.0
+            vy[i] = fy[i] / czeta[i] if mobile[i] else 0.0
+        return
     for i in range(n):
         cfx[i] = 0.0
         cfy[i] = 0.0
@@ -334,7 +453,7 @@ def cluster_velocities(x, y, label, mobile, cx, cy, czeta, cxi, fx, fy, cfx, cfy
 
 
 @numba.njit(cache=True)
-def displacement_limit(x, y, radius, label, mobile, start, idx, pair_gap, vx, vy, params, flags):
+def displacement_limit(x, y, radius, label, mobile, start, idx, vx, vy, params, flags):
     """Largest dt for which no listed pair closes by more than ``displacement_fraction``
     of its gap (normal approach, plus the second-order closing of a tangential slide
     s, s^2 / 2(r_i + r_j)), and no mobile particle falls by more than that fraction of
@@ -349,10 +468,10 @@ def displacement_limit(x, y, radius, label, mobile, start, idx, pair_gap, vx, vy
             j = idx[t]
             if label[i] == label[j]:
                 continue
-            g = max(pair_gap[t], 0.0)
             dx = min_image(x[j] - x[i], box_w, periodic)
             dy = y[j] - y[i]
             dist = math.sqrt(dx * dx + dy * dy)
+            g = max(dist - radius[i] - radius[j], 0.0)
             ux, uy = dx / dist, dy / dist
             dvx, dvy = vx[j] - vx[i], vy[j] - vy[i]
             closing = -(dvx * ux + dvy * uy)
@@ -368,9 +487,15 @@ def displacement_limit(x, y, radius, label, mobile, start, idx, pair_gap, vx, vy
 
 
 @numba.njit(cache=True)
-def move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt):
+def move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt, singletons):
     """Rotate each mobile cluster about its drag centre by omega dt, translate it by V dt."""
     n = x.size
+    if singletons:  # a particle turning about its own centre stays put
+        for i in range(n):
+            if mobile[i]:
+                x[i] = cx[i] + cfx[i] / czeta[i] * dt
+                y[i] = cy[i] + cfy[i] / czeta[i] * dt
+        return
     for i in range(n):
         c = label[i]
         if not mobile[c]:
@@ -466,6 +591,62 @@ def merge_clusters(x, label, mobile, a_particle, b_particle, box_w, periodic):
 
 
 @numba.njit(cache=True)
+def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt):
+    """Particles lo..hi-1 when every cluster is a single particle: check the force is
+    finite, move by F/zeta dt (explicit Euler), enforce the walls, as
+    :func:`cluster_velocities`, :func:`move_clusters` and :func:`enforce_walls` do for
+    singletons, in one pass.  Returns (largest squared displacement since (x_ref, y_ref),
+    first particle with a non-finite force or -1)."""
+    side = flags[F_PERIODIC] == 0
+    top = flags[F_TOP_WALL] == 1
+    floor = flags[F_BONDING] == 0
+    box_w, box_h = params[P_BOX_W], params[P_BOX_H]
+    moved_sq = 0.0
+    bad = -1
+    for i in range(lo, hi):
+        if not (math.isfinite(fx[i]) and math.isfinite(fy[i])):
+            if bad < 0:
+                bad = i
+            continue
+        if mobile[i]:
+            x[i] = x[i] + fx[i] / zeta[i] * dt
+            y[i] = y[i] + fy[i] / zeta[i] * dt
+            if side:
+                x[i] += max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0)
+            if floor or top:
+                low = max(radius[i] - y[i], 0.0) if floor else 0.0
+                high = max(y[i] + radius[i] - box_h, 0.0) if top else 0.0
+                y[i] += low - high
+        dx, dy = x[i] - x_ref[i], y[i] - y_ref[i]
+        moved_sq = max(moved_sq, dx * dx + dy * dy)
+    return moved_sq, bad
+
+
+@numba.njit(cache=True, parallel=True)
+def _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt):
+    nchunks = bounds.size - 1
+    moved = np.zeros(nchunks)
+    bad = np.empty(nchunks, np.int64)
+    for c in numba.prange(nchunks):
+        moved[c], bad[c] = _euler_rows(bounds[c], bounds[c + 1], x, y, radius, zeta, mobile, fx, fy,
+                                       x_ref, y_ref, params, flags, dt)
+    first = -1
+    for c in range(nchunks):
+        if first < 0 and bad[c] >= 0:
+            first = bad[c]
+    return moved.max(), first
+
+
+@numba.njit(cache=True)
+def euler_singletons(x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt, bounds):
+    """:func:`_euler_rows` over all particles, in parallel chunks when ``bounds`` has more
+    than one (bit-identical either way)."""
+    if bounds.size > 2:
+        return _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt)
+    return _euler_rows(0, x.size, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt)
+
+
+@numba.njit(cache=True)
 def max_displacement_sq(x, y, x_ref, y_ref):
     m = 0.0
     for i in range(x.size):
@@ -476,14 +657,16 @@ def max_displacement_sq(x, y, x_ref, y_ref):
 
 @numba.njit(cache=True)
 def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time, params, flags,
-            t, t_end, max_steps, counters, fault):
+            t, t_end, max_steps, counters, fault, bounds):
     """Integrate from time ``t`` to ``t_end`` (or until a fault or ``max_steps`` steps).
 
     ``counters`` (int64[7]) accumulates steps, neighbour rebuilds, primary bonds, floor
     depositions, secondary-minimum bonds, and the steps limited by stiffness and by
     displacement; ``fault`` (float64[5]) receives (time, i, j, value, dt-limit) on a fault.
     ``bond_time`` (float64[n], NaN until then) receives the time at which each particle
-    first becomes part of a multi-particle cluster.  Returns (status, time reached)."""
+    first becomes part of a multi-particle cluster.  ``bounds`` splits the pair-force rows
+    into parallel chunks (:func:`chunk_bounds`; one chunk: serial); the result does not
+    depend on it.  Returns (status, time reached)."""
     n = x.size
     box_w = params[P_BOX_W]
     periodic = flags[F_PERIODIC] == 1
@@ -513,28 +696,43 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
     ctqp = np.empty(n)
     x_ref = x.copy()
     y_ref = y.copy()
+    singletons = True  # no cluster has two members: the cheap paths of the cluster kernels
+    for i in range(n):
+        if label[i] != i:
+            singletons = False
     start, idx = build_neighbours(x, y, radius, label, box_w, periodic, reach)
+    tstart, tpair = transpose_neighbours(start, idx)
     counters[1] += 1
-    pair_gap = np.empty(idx.size)
     capture = np.zeros(idx.size, np.uint8)
-    gap_p = np.empty(idx.size)
     capture_p = np.zeros(idx.size, np.uint8)
+    pfx = np.empty(idx.size)
+    pfy = np.empty(idx.size)
     steps = 0
     stale = False  # set after bonds: bonded pairs leave the list, shifted clusters need new images
+    fixed = params[P_DT_FIXED] > 0.0
+    mobility_ok = False  # singletons in fixed-step mode: mobility changes only on deposition
+    moved_sq = -1.0  # largest displacement^2 since the list was built, if the last step knows it
     while True:  # bonds and depositions are resolved before returning at t_end
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
-        if stale or max_displacement_sq(x, y, x_ref, y_ref) > half_skin_sq:
+        if moved_sq < 0.0:
+            moved_sq = max_displacement_sq(x, y, x_ref, y_ref)
+        if stale or moved_sq > half_skin_sq:
             stale = False
             start, idx = build_neighbours(x, y, radius, label, box_w, periodic, reach)
+            tstart, tpair = transpose_neighbours(start, idx)
             x_ref[:] = x
             y_ref[:] = y
-            pair_gap = np.empty(idx.size)
             capture = np.zeros(idx.size, np.uint8)
-            gap_p = np.empty(idx.size)
             capture_p = np.zeros(idx.size, np.uint8)
+            pfx = np.empty(idx.size)
+            pfy = np.empty(idx.size)
             counters[1] += 1
-        cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility)
+        moved_sq = -1.0
+        fused = fixed and singletons  # explicit Euler of single particles: one fused pass
+        if not (fused and mobility_ok):
+            cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility, singletons)
+            mobility_ok = fused
         # deposition on the sediment bed
         deposited = False
         for i in range(n):
@@ -543,10 +741,12 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
                 counters[3] += 1
                 deposited = True
         if deposited:
+            mobility_ok = False
             continue
         external_forces(weight, fx, fy)
         rate, num_capture, min_gap, gi, gj = pair_forces(x, y, radius, psi, label, mobility, start, idx,
-                                                         params, flags, fx, fy, pair_gap, capture)
+                                                         tstart, tpair, params, flags, fx, fy, capture,
+                                                         pfx, pfy, bounds)
         if num_capture > 0:
             for i in range(n):
                 for k in range(start[i], start[i + 1]):
@@ -566,6 +766,7 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
                         if (label[k2] == label[i] or label[k2] == label[j]) and math.isnan(bond_time[k2]):
                             bond_time[k2] = t
                     merge_clusters(x, label, mobile, i, j, box_w, periodic)
+            singletons = False
             stale = True
             continue
         if t >= t_end:
@@ -573,22 +774,33 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
         if min_gap < params[P_BORN_GAP] - params[P_MAX_PEN]:
             fault[0], fault[1], fault[2], fault[3] = t, gi, gj, min_gap
             return FAULT_BORN_PENETRATION, t
+        if fused:
+            dt = min(params[P_DT_FIXED], t_end - t)
+            moved_sq, bad = euler_singletons(x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt,
+                                             bounds)
+            if bad >= 0:
+                fault[0], fault[1], fault[2], fault[3] = t, bad, -1, fx[bad] if not math.isfinite(fx[bad]) else fy[bad]
+                return FAULT_NONFINITE_FORCE, t
+            t = t + dt if t + dt < t_end else t_end
+            steps += 1
+            counters[0] += 1
+            continue
         for i in range(n):
             if not (math.isfinite(fx[i]) and math.isfinite(fy[i])):
                 fault[0], fault[1], fault[2], fault[3] = t, i, -1, fx[i] if not math.isfinite(fx[i]) else fy[i]
                 return FAULT_NONFINITE_FORCE, t
-        cluster_velocities(x, y, label, mobile, cx, cy, czeta, cxi, fx, fy, cfx, cfy, ctq, vx, vy)
-        if params[P_DT_FIXED] > 0.0:  # fixed-step mode: explicit Euler, no adaptivity
+        cluster_velocities(x, y, label, mobile, cx, cy, czeta, cxi, fx, fy, cfx, cfy, ctq, vx, vy, singletons)
+        if fixed:  # fixed-step mode: explicit Euler, no adaptivity
             dt = min(params[P_DT_FIXED], t_end - t)
-            move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt)
-            enforce_walls(x, y, radius, label, mobile, params, flags, push)
+            move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt, singletons)
+            enforce_walls(x, y, radius, label, mobile, params, flags, push, singletons)
             t = t + dt if t + dt < t_end else t_end
             steps += 1
             counters[0] += 1
             continue
         dt = min(params[P_DT_MAX], t_end - t)
         dt_stiff = params[P_STIFF] / rate if rate > 0.0 else np.inf
-        dt_disp = displacement_limit(x, y, radius, label, mobile, start, idx, pair_gap, vx, vy, params, flags)
+        dt_disp = displacement_limit(x, y, radius, label, mobile, start, idx, vx, vy, params, flags)
         if dt_stiff < dt and dt_stiff <= dt_disp:
             counters[5] += 1
             dt = dt_stiff
@@ -602,19 +814,21 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
         # positions, then one rigid move from the start with the averaged V and omega.
         xp[:] = x
         yp[:] = y
-        move_clusters(xp, yp, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt)
-        enforce_walls(xp, yp, radius, label, mobile, params, flags, push)
-        cluster_geometry(xp, yp, zeta, rot_drag, label, mobile, czeta, cxp, cyp, cxip, mobility)
+        move_clusters(xp, yp, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt, singletons)
+        enforce_walls(xp, yp, radius, label, mobile, params, flags, push, singletons)
+        cluster_geometry(xp, yp, zeta, rot_drag, label, mobile, czeta, cxp, cyp, cxip, mobility, singletons)
         external_forces(weight, fx, fy)
-        pair_forces(xp, yp, radius, psi, label, mobility, start, idx, params, flags, fx, fy, gap_p, capture_p)
-        cluster_velocities(xp, yp, label, mobile, cxp, cyp, czeta, cxip, fx, fy, cfxp, cfyp, ctqp, vx, vy)
+        pair_forces(xp, yp, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags, fx, fy,
+                    capture_p, pfx, pfy, bounds)
+        cluster_velocities(xp, yp, label, mobile, cxp, cyp, czeta, cxip, fx, fy, cfxp, cfyp, ctqp, vx, vy,
+                           singletons)
         for c in range(n):
             if label[c] == c:
                 cfx[c] = 0.5 * (cfx[c] + cfxp[c])
                 cfy[c] = 0.5 * (cfy[c] + cfyp[c])
                 ctq[c] = 0.5 * (ctq[c] / cxi[c] + ctqp[c] / cxip[c]) * cxi[c]
-        move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt)
-        enforce_walls(x, y, radius, label, mobile, params, flags, push)
+        move_clusters(x, y, label, mobile, cx, cy, cfx, cfy, ctq, czeta, cxi, dt, singletons)
+        enforce_walls(x, y, radius, label, mobile, params, flags, push, singletons)
         t = t + dt if t + dt < t_end else t_end
         steps += 1
         counters[0] += 1

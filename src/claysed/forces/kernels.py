@@ -80,12 +80,13 @@ GAP_FLOOR = 1e-11
 # form cancels like z^2 there); 2 z < 0.1 makes 17 terms enough for double precision.
 _HAMAKER_SERIES_Z = 0.05
 _HAMAKER_SERIES_TERMS = 17
+_LN2 = 0.6931471805599453
 
 
 @numba.njit(cache=True)
 def _log_one_minus_exp(kd):
     """ln(1 - exp(-kd)) for kd > 0, accurate for small and large kd."""
-    if kd < 0.6931471805599453:  # exp(-kd) > 1/2: 1 - x by expm1
+    if kd < _LN2:  # exp(-kd) > 1/2: 1 - x by expm1
         return math.log(-math.expm1(-kd))
     return math.log1p(-math.exp(-kd))
 
@@ -97,13 +98,13 @@ def double_layer_force(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_v
     a = r1 * r2 / (r1 + r2)
     kd = kappa * d
     x = math.exp(-kd)
+    # 1 - x loses digits only for x near 1; expm1 (a second transcendental) only there
+    one_minus_x = 1.0 - x if kd > _LN2 else -math.expm1(-kd)
     if model == DL_HHF_CONSTANT_POTENTIAL:
-        one_minus_x = -math.expm1(-kd)
         s = psi1 + psi2
         t = psi1 - psi2
         return math.pi * epsilon * kappa * a * x * (s * s / (1.0 + x) - t * t / one_minus_x)
     if model == DL_CONSTANT_CHARGE_PAPER_EQ1:
-        one_minus_x = -math.expm1(-kd)
         s = psi1 + psi2
         t = psi1 - psi2
         return math.pi * epsilon * kappa * a * x * (s * s / one_minus_x - t * t / (1.0 + x))
