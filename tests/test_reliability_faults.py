@@ -119,13 +119,11 @@ def test_particle_leaving_the_domain_names_particle_and_time(tmp_path, capsys):
     assert status == 2
     assert "particle left the domain; particle 0" in message
     assert 0.1 < simulated_time(message) < 0.5
-    height = float(re.search(rf"({NUMBER})\)?$", message)[1])
+    height = float(re.search(rf"\by = ({NUMBER}) m\b", message)[1])
     assert height > 100 * 20e-6
     assert_no_output(out)
 
 
-@pytest.mark.xfail(strict=True, reason="run._raise_fault prints 'value = np.float64(...)' for this "
-                   "fault; it should name the quantity and unit, e.g. 'y = 0.00207 m'")
 def test_particle_leaving_the_domain_names_the_height_with_units(tmp_path, capsys):
     simulate_cli(tmp_path, RISER, physics=BUOYANT, box=(20e-6, 20e-6),
                  numerics={"duration": 1.0, "frame_interval": 0.5})

@@ -18,6 +18,7 @@ import time as wallclock
 from dataclasses import dataclass
 from pathlib import Path
 
+import numba
 import numpy as np
 
 from claysed import constants, electrolyte, forces
@@ -30,6 +31,17 @@ log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
 CHECKPOINT_VERSION = 1
+# Fewer particles than this run the pair forces serially: below it a parallel region's
+# launch costs more than it saves (benchmarks/engine_benchmark.py measures the crossover).
+PARALLEL_MIN_PARTICLES = 2000
+
+
+def force_chunks(n: int, threads: int | None = None) -> np.ndarray:
+    """Row chunks of the pair-force loop for ``n`` particles on ``threads`` threads (default:
+    Numba's thread count, i.e. NUMBA_NUM_THREADS or the CLI's ``--threads``).  Results are
+    bit-identical for every chunking; only the wall time changes."""
+    threads = numba.get_num_threads() if threads is None else threads
+    return kernels.chunk_bounds(n, threads if n >= PARALLEL_MIN_PARTICLES and threads > 1 else 1)
 
 
 @dataclass
@@ -120,8 +132,10 @@ def _raise_fault(status: int, fault: np.ndarray) -> None:
         parts.append(f"dt = {dt:.3g} s, closest gap {value:.3g} m")
     elif status == kernels.FAULT_BORN_PENETRATION:
         parts.append(f"gap = {value:.4g} m")
-    else:
-        parts.append(f"value = {value!r}")
+    elif status == kernels.FAULT_LEFT_DOMAIN:  # above 100 box heights, or a non-finite position
+        parts.append(f"y = {value:.4g} m")
+    elif status == kernels.FAULT_NONFINITE_FORCE:
+        parts.append(f"force value = {value:.4g} N")
     raise SimulationError("; ".join(parts))
 
 
@@ -178,7 +192,8 @@ def _read_checkpoint(path: Path, digest: str):
 
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
-             progress: bool = True, max_steps_per_frame: int = 2_000_000_000) -> Trajectory:
+             progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
+             threads: int | None = None) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -192,6 +207,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         uninterrupted run's.
     progress : bool
         Show a progress bar (terminal) or log lines (otherwise) on stderr.
+    threads : int, optional
+        Threads of the pair-force loop (default: Numba's thread count; serial below
+        ``PARALLEL_MIN_PARTICLES``).  The trajectory does not depend on it.
     """
     started = wallclock.perf_counter()
     state = make_initial_state(config)
@@ -226,6 +244,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
     fault = np.zeros(5)
+    bounds = force_chunks(n, threads)
     bar = _Progress(float(times[-1]), progress)
     bar.update(float(times[first]), "")
     last_checkpoint = wallclock.perf_counter()
@@ -233,7 +252,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         for k in range(first + 1, times.size):
             status, _ = kernels.advance(x, y, state.radius, state.surface_potential, zeta, rot_drag, weight,
                                         label, mobile, bond_time, params, flags, float(times[k - 1]), float(times[k]),
-                                        max_steps_per_frame, counters, fault)
+                                        max_steps_per_frame, counters, fault, bounds)
             if status != kernels.OK:
                 _raise_fault(status, fault)
             xs[k] = np.mod(x, state.box_width) if periodic else x
