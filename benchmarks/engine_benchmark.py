@@ -26,6 +26,7 @@ import time
 import numba
 
 from claysed.engine import load_config, simulate
+from claysed.engine.run import PARALLEL_MIN_PARTICLES
 
 
 def paper_runs() -> None:
@@ -43,7 +44,7 @@ def paper_runs() -> None:
               f"{c['primary_bonds']:>8d}/{c['secondary_bonds']:<8d} {clusters:>9d}")
 
 
-def throughput(n: int, steps: int) -> tuple[float, float]:
+def throughput(n: int, steps: int, threads: int = 1) -> tuple[float, float]:
     dt = 1e-10
     raw = {"physics": {"ionic_strength": 0.1},
            "particles": {"num_particles": n},
@@ -51,19 +52,27 @@ def throughput(n: int, steps: int) -> tuple[float, float]:
                         "bonding": False, "min_time_step": 1e-16, "max_time_step": 1e-9}}
     cfg = load_config(raw)
     start = time.perf_counter()
-    traj = simulate(cfg, progress=False)
+    traj = simulate(cfg, progress=False, threads=threads)
     wall = time.perf_counter() - start
     return wall / traj.counters["steps"], n * traj.counters["steps"] / wall
 
 
 def fixed_step() -> None:
     throughput(700, 10)  # compile
+    throughput(3000, 2, 2)
     print(f"\n== fixed-step throughput (explicit Euler, dt = 1e-10 s, no bonding), "
-          f"{numba.get_num_threads()} Numba threads available, kernels serial ==")
-    print(f"{'N':>8} {'s/step':>10} {'particle-steps/s':>17}")
+          f"{numba.get_num_threads()} Numba threads ({numba.threading_layer()}); best of 3 ==")
+    print("threads: row chunks of the pair-force loop and of the Euler pass; the trajectory is bit-identical "
+          f"for any count; simulate() runs serially below {PARALLEL_MIN_PARTICLES} particles")
+    print(f"{'N':>8} {'threads':>7} {'s/step':>10} {'particle-steps/s':>17} {'speed-up':>8}")
     for n, steps in ((700, 4000), (7000, 400), (70000, 40)):
-        per_step, rate = throughput(n, steps)
-        print(f"{n:>8d} {per_step:>10.3e} {rate:>17.3e}")
+        serial = None
+        for threads in (1, 2):
+            if threads > numba.get_num_threads():
+                continue
+            best = min(throughput(n, steps, threads) for _ in range(3))
+            serial = serial or best[0]
+            print(f"{n:>8d} {threads:>7d} {best[0]:>10.3e} {best[1]:>17.3e} {serial / best[0]:>8.2f}")
 
 
 def _large_child(duration: float) -> None:

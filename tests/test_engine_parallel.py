@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from claysed import electrolyte, forces
-from claysed.engine import load_config, run, simulate
+from claysed.engine import kernels, load_config, run, simulate
 
 
 def _same(a, b):
@@ -29,11 +29,12 @@ def _same(a, b):
 
 @pytest.mark.parametrize("ionic_strength", [1.0, 0.001])
 def test_production_run_is_bit_identical_for_any_chunking(monkeypatch, ionic_strength):
-    monkeypatch.setattr(run, "PARALLEL_MIN_PARTICLES", 0)  # chunk even this small system
+    # chunk even this small system, into as many chunks as asked (more than the cores too)
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: kernels.chunk_bounds(n, threads))
     cfg = load_config({"physics": {"ionic_strength": ionic_strength}, "particles": {"num_particles": 300},
                        "numerics": {"duration": 1.5, "frame_interval": 0.5}})
     serial = simulate(cfg, progress=False, threads=1)
-    for threads in (2, 3):
+    for threads in (2, 3, 7):
         _same(serial, simulate(cfg, progress=False, threads=threads))
     # the run exercised what the chunks must agree on: bonds and depositions
     assert serial.counters["primary_bonds"] + serial.counters["secondary_bonds"] > 10
@@ -51,7 +52,7 @@ def _fixed_step_config(dt, steps):
 
 
 def test_fixed_step_run_is_bit_identical_for_any_chunking(monkeypatch):
-    monkeypatch.setattr(run, "PARALLEL_MIN_PARTICLES", 0)
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: kernels.chunk_bounds(n, threads))
     cfg = _fixed_step_config(1e-7, 50)
     _same(simulate(cfg, progress=False, threads=1), simulate(cfg, progress=False, threads=3))
 
@@ -104,3 +105,14 @@ def test_fixed_step_mode_is_explicit_euler_of_the_force_laws():
     err = np.hypot(traj.x[-1] - x_end, traj.y[-1] - ref_y)
     # summation order differs (neighbour lists vs all pairs): rounding only
     assert np.max(err / moved) < 1e-9
+
+
+def test_force_chunks_serial_below_threshold_and_capped_by_numba_threads():
+    import numba
+
+    assert run.force_chunks(run.PARALLEL_MIN_PARTICLES - 1, 8).tolist() == [0, run.PARALLEL_MIN_PARTICLES - 1]
+    n = 10 * run.PARALLEL_MIN_PARTICLES
+    bounds = run.force_chunks(n, 64)
+    assert bounds.size - 1 == numba.get_num_threads()
+    assert bounds[0] == 0 and bounds[-1] == n and np.all(np.diff(bounds) > 0)
+    assert run.force_chunks(n, 1).tolist() == [0, n]

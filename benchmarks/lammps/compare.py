@@ -142,10 +142,14 @@ def claysed_arrays(args, dt, sys_):
 
 def claysed_fixed_steps(args, sys_, dt, steps):
     """``steps`` explicit-Euler steps of the engine's fixed-step mode; returns (wall, x, y)."""
+    import numba
+
     from claysed.engine import kernels
+    from claysed.engine.run import force_chunks
 
     zeta, rot_drag, weight, params, flags = claysed_arrays(args, dt, sys_)
     n = sys_["x"].size
+    bounds = force_chunks(n, numba.get_num_threads())  # what simulate() uses: serial below 2,000
     x, y = sys_["x"].copy(), sys_["y"].copy()
     label = np.arange(n, dtype=np.int64)
     mobile = np.ones(n, np.bool_)
@@ -154,7 +158,7 @@ def claysed_fixed_steps(args, sys_, dt, steps):
     fault = np.zeros(5)
     start = time.perf_counter()
     status, _ = kernels.advance(x, y, sys_["radius"], sys_["psi"], zeta, rot_drag, weight, label, mobile,
-                                bond_time, params, flags, 0.0, 1.0, steps, counters, fault)
+                                bond_time, params, flags, 0.0, 1.0, steps, counters, fault, bounds)
     wall = time.perf_counter() - start
     if status != kernels.FAULT_STEP_LIMIT or counters[0] != steps:
         raise RuntimeError(f"claysed fixed-step run ended with status {status} after {counters[0]} steps: {fault}")
@@ -171,11 +175,13 @@ def claysed_pair_forces(args, sys_):
     label = np.arange(n, dtype=np.int64)
     mobile = np.ones(n, np.bool_)
     start, idx = kernels.build_neighbours(x, y, r, label, sys_["box_w"], True, args.cutoff + args.skin)
+    tstart, tpair = kernels.transpose_neighbours(start, idx)
     czeta, cx, cy, cxi, mobility = (np.empty(n) for _ in range(5))
-    kernels.cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility)
+    kernels.cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility, True)
     fx, fy = np.zeros(n), np.zeros(n)
-    kernels.pair_forces(x, y, r, sys_["psi"], label, mobility, start, idx, params, flags, fx, fy,
-                        np.empty(idx.size), np.zeros(idx.size, np.uint8))
+    kernels.pair_forces(x, y, r, sys_["psi"], label, mobility, start, idx, tstart, tpair, params, flags, fx, fy,
+                        np.zeros(idx.size, np.uint8), np.empty(idx.size), np.empty(idx.size),
+                        kernels.chunk_bounds(n, 1))
     return fx, fy
 
 
@@ -619,8 +625,9 @@ def main() -> None:
         print(f"\n== fixed-step throughput: explicit Euler, dt = {args.dt:g} s, same N, cutoff, dt and steps; "
               f"median of {args.repeats} alternating runs ==")
         print("claysed: numerics.fixed_time_step + bonding: false, wall time of kernels.advance (includes its one "
-              "neighbour-list build); its kernels are serial, '2 workers' = the same serial code with "
-              "NUMBA_NUM_THREADS=2.  LAMMPS: 'Loop time' of the run (excludes setup), 1 or 2 MPI ranks.")
+              "neighbour-list build); '2 workers' = NUMBA_NUM_THREADS=2: pair forces and the Euler pass in 2 "
+              "chunks (serial below 2,000 particles, as simulate() does).  LAMMPS: 'Loop time' of the run "
+              "(excludes setup), 1 or 2 MPI ranks.")
         print(f"{'N':>7} {'workers':>10} {'claysed s/st':>11} {'claysed p-s/s':>12} {'LAMMPS s/st':>11} "
               f"{'LAMMPS p-s/s':>12} {'cs/LMP':>8}   steps  load(1-min)")
         rows = throughput(args, workdir, table, systems)

@@ -31,17 +31,18 @@ log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
 CHECKPOINT_VERSION = 1
-# Fewer particles than this run the pair forces serially: below it a parallel region's
-# launch costs more than it saves (benchmarks/engine_benchmark.py measures the crossover).
+# Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
+# a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
+# 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
 PARALLEL_MIN_PARTICLES = 2000
 
 
-def force_chunks(n: int, threads: int | None = None) -> np.ndarray:
-    """Row chunks of the pair-force loop for ``n`` particles on ``threads`` threads (default:
-    Numba's thread count, i.e. NUMBA_NUM_THREADS or the CLI's ``--threads``).  Results are
-    bit-identical for every chunking; only the wall time changes."""
-    threads = numba.get_num_threads() if threads is None else threads
-    return kernels.chunk_bounds(n, threads if n >= PARALLEL_MIN_PARTICLES and threads > 1 else 1)
+def force_chunks(n: int, threads: int) -> np.ndarray:
+    """Row chunks of the pair-force loop and of the fixed-step Euler pass for ``n``
+    particles on ``threads`` threads (at most Numba's thread count, NUMBA_NUM_THREADS).
+    Results are bit-identical for every chunking; only the wall time changes."""
+    threads = max(1, min(int(threads), numba.get_num_threads()))
+    return kernels.chunk_bounds(n, threads if n >= PARALLEL_MIN_PARTICLES else 1)
 
 
 @dataclass
@@ -193,7 +194,7 @@ def _read_checkpoint(path: Path, digest: str):
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
              progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
-             threads: int | None = None) -> Trajectory:
+             threads: int = 1) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -207,9 +208,12 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         uninterrupted run's.
     progress : bool
         Show a progress bar (terminal) or log lines (otherwise) on stderr.
-    threads : int, optional
-        Threads of the pair-force loop (default: Numba's thread count; serial below
-        ``PARALLEL_MIN_PARTICLES``).  The trajectory does not depend on it.
+    threads : int
+        Threads of the pair-force loop and of the fixed-step Euler pass (serial below
+        ``PARALLEL_MIN_PARTICLES`` particles).  The trajectory does not depend on it.
+        Default 1: on a machine whose cores are busy with other jobs (parallel Snakemake
+        jobs), a thread that waits for a core stalls every parallel region, and 2 threads
+        then run several times slower than 1.
     """
     started = wallclock.perf_counter()
     state = make_initial_state(config)
