@@ -15,3 +15,79 @@ class ConfigError(ClaysedError, ValueError):
 
 class SimulationError(ClaysedError, RuntimeError):
     """A run stopped on a numerical fault; the message gives time, particles, quantity."""
+
+
+def describe_schema_error(error) -> str:
+    """One line naming the key, the value and what is allowed, for a JSON-schema
+    ``ValidationError`` (jsonschema's own message names neither the key nor the range).
+
+    ``error`` needs jsonschema's attributes ``validator`` (the failed keyword),
+    ``validator_value``, ``instance``, ``schema`` and ``absolute_path``.
+    """
+    path = _json_path(error.absolute_path)
+    kind, schema, value = error.validator, error.schema, error.instance
+    if kind == "additionalProperties":
+        known = list(schema.get("properties", {}))
+        extra = sorted(map(str, set(value) - set(known)))
+        where = f"in {path}" if path else "at the top level"
+        return f"unknown key(s) {where}: {', '.join(extra)}; known keys: {', '.join(known)}"
+    name = path or "the config"
+    if kind == "minItems":
+        return f"{name} = {value!r} must hold at least {error.validator_value} value(s)"
+    if kind == "uniqueItems":
+        seen, repeated = [], None
+        for item in value:
+            if item in seen:
+                repeated = item
+                break
+            seen.append(item)
+        return f"{name} = {value!r} repeats {repeated!r}; each value may appear once"
+    if kind == "enum":
+        return f"{name} = {value!r} is not one of {', '.join(map(str, schema['enum']))}"
+    if kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
+        return f"{name} = {value!r} is outside the allowed range {_schema_range(schema)}"
+    if kind == "type":
+        return f"{name} = {value!r} must be {_schema_allowed(schema)}"
+    return f"{name} = {value!r}: {error.message} (allowed: {_schema_allowed(schema)})"
+
+
+def _json_path(parts) -> str:
+    text = ""
+    for part in parts:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
+def _schema_range(schema) -> str:
+    if "exclusiveMinimum" in schema:
+        low = f"({schema['exclusiveMinimum']:g}"
+    elif "minimum" in schema:
+        low = f"[{schema['minimum']:g}"
+    else:
+        low = "(-inf"
+    if "exclusiveMaximum" in schema:
+        high = f"{schema['exclusiveMaximum']:g})"
+    elif "maximum" in schema:
+        high = f"{schema['maximum']:g}]"
+    else:
+        high = "inf)"
+    return f"{low}, {high}"
+
+
+_TYPE_WORDS = {"number": "a number", "integer": "a whole number", "string": "a string", "boolean": "true or false",
+               "object": "a mapping of keys to values", "array": "a list", "null": "null"}
+
+
+def _schema_allowed(schema) -> str:
+    types = schema.get("type", [])
+    types = [types] if isinstance(types, str) else list(types)
+    words = []
+    for t in types:
+        word = _TYPE_WORDS.get(t, t)
+        if t in ("number", "integer") and any(k in schema for k in ("minimum", "maximum", "exclusiveMinimum",
+                                                                    "exclusiveMaximum")):
+            word += f" in {_schema_range(schema)}"
+        if t == "string" and "enum" in schema:
+            word = f"one of {', '.join(map(str, schema['enum']))}"
+        words.append(word)
+    return " or ".join(words) or "a value the schema describes"

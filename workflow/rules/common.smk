@@ -1,15 +1,38 @@
 # Shared definitions: config validation (defaults filled in from the schema), the grid of
 # runs and the input functions.  Nothing here starts a job; every check runs before the DAG
-# is built.
+# is built.  Every refusal is one WorkflowError "config: <key> ... <what is allowed>".
 import json
 import re
 from pathlib import Path
 
 import pandas as pd
+import yaml
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import Paramspace, validate
 
+from claysed.analysis.experimental import CLAIMS_SUFFIX, load_experimental
 from claysed.engine import load_config
-from claysed.errors import ConfigError
+from claysed.errors import ConfigError, describe_schema_error
+
+
+def refuse(message):
+    """Stop before the DAG is built, with one message (no traceback of this file)."""
+    raise WorkflowError(f"config: {message}")
+
+
+# Snakemake reads config files itself; one that opts into YTE templating (a top-level
+# `__use_yte__: true`) has had its `?` expressions evaluated as Python by then.  A claysed
+# config is plain data: refuse such a file rather than run a study from computed values.
+for _file in [*workflow.configfiles, *workflow.config_settings.configfiles]:
+    try:
+        _plain = yaml.safe_load(Path(_file).read_text())
+    except (OSError, yaml.YAMLError):
+        continue  # Snakemake has already read (or refused) it
+    if isinstance(_plain, dict) and "__use_yte__" in _plain:
+        refuse(
+            f"{_file} is a YTE template (__use_yte__); claysed configs are plain YAML "
+            "data, never evaluated"
+        )
 
 # PyYAML follows YAML 1.1, where "1e-3" (no dot) is a string, not a number.  Read every such
 # string as the number it spells, so that 1e-3 and 0.001 mean the same thing everywhere.
@@ -27,7 +50,13 @@ def _exponent_strings_to_float(node):
 
 
 config.update(_exponent_strings_to_float(config))
-validate(config, schema="../schemas/config.schema.yaml")
+try:
+    validate(config, schema="../schemas/config.schema.yaml")
+except WorkflowError as error:
+    # jsonschema's message names neither the key nor the range; say both on one line
+    if not hasattr(error.__context__, "validator"):
+        raise
+    refuse(describe_schema_error(error.__context__))
 
 
 def _sorted_plain(node):
@@ -67,8 +96,20 @@ def canonical(value):
 
 
 def _grid(sweeps):
-    """(ionic_strength, surface_potential) pairs of the study, each once, sorted."""
+    """(ionic_strength, surface_potential) pairs of the study, each once, sorted.
+
+    A value given twice in one sweep (also as 0.1 and 1e-1) is refused: it would
+    silently run once.  The point the two sweeps of paper mode share is run once."""
     i_sweep, psi_sweep = sweeps["ionic_strength"], sweeps["surface_potential"]
+    for name, sweep in (("ionic_strength", i_sweep), ("surface_potential", psi_sweep)):
+        seen = set()
+        for value in sweep["values"]:
+            if canonical(value) in seen:
+                refuse(
+                    f"sweeps.{name}.values = {sweep['values']!r} lists the grid point "
+                    f"{name} = {value!r} twice; each value may appear once"
+                )
+            seen.add(canonical(value))
     if sweeps["mode"] == "cross":
         pairs = [(i, p) for i in i_sweep["values"] for p in psi_sweep["values"]]
     else:
@@ -124,9 +165,7 @@ def _run_config(point, seed):
         # the engine's own validation; its dict has every key with the engine's types
         return _sorted_plain(load_config(raw).to_dict())
     except ConfigError as error:
-        raise ValueError(
-            f"config: simulation at {point}, seed {seed}: {error}"
-        ) from None
+        refuse(f"simulation (grid point {point}, seed {seed}): {error}")
 
 
 # Check every run config now, so that a bad value stops the workflow before any job runs.
@@ -147,17 +186,15 @@ def _figure5_runs():
     f5 = FIGURES["figure5"]
     seed = SEEDS[0] if f5["seed"] is None else int(f5["seed"])
     if seed not in SEEDS:
-        raise ValueError(
-            f"config: figures.figure5.seed = {seed} is not one of seeds {SEEDS}"
-        )
+        refuse(f"figures.figure5.seed = {seed} is not one of seeds {SEEDS}")
     runs = []
     for ionic in f5["ionic_strength"]:
         values = {"ionic_strength": canonical(ionic)}
         values["surface_potential"] = canonical(f5["surface_potential"])
         point = POINT.format(**values)
         if point not in POINT_VALUES:
-            raise ValueError(
-                f"config: figures.figure5 asks for {point}, which is not a grid point "
+            refuse(
+                f"figures.figure5 asks for {point}, which is not a grid point "
                 f"of sweeps; grid points: {', '.join(POINTS)}"
             )
         runs.append(f"{RESULTS}/runs/{point}/seed={seed}/trajectory.nc")
@@ -165,14 +202,23 @@ def _figure5_runs():
 
 
 FIGURE5_RUNS = _figure5_runs()
-if not Path(ANALYSIS["experimental_directory"]).is_dir():
-    raise ValueError(
-        f"config: analysis.experimental_directory = {ANALYSIS['experimental_directory']!r} "
-        "is not a directory"
+_EXPERIMENTAL = Path(ANALYSIS["experimental_directory"])
+if not _EXPERIMENTAL.is_dir():
+    refuse(
+        f"analysis.experimental_directory = {str(_EXPERIMENTAL)!r} is not a directory "
+        "(it must hold the sourced values, data/experimental/README.md)"
     )
-EXPERIMENTAL_FILES = sorted(
-    str(p) for p in Path(ANALYSIS["experimental_directory"]).glob("*.csv")
-)
+if not list(_EXPERIMENTAL.glob(f"*{CLAIMS_SUFFIX}")):
+    refuse(
+        f"analysis.experimental_directory = {str(_EXPERIMENTAL)!r} holds no "
+        f"*{CLAIMS_SUFFIX} file: the reproduction table compares the paper's claims from it"
+    )
+# Validate every sourced file now: a malformed digitised curve must not wait for `combine`
+try:
+    load_experimental(_EXPERIMENTAL)
+except ConfigError as error:
+    refuse(f"analysis.experimental_directory: {error}")
+EXPERIMENTAL_FILES = sorted(str(p) for p in _EXPERIMENTAL.glob("*.csv"))
 
 
 def experimental_directory(wildcards, input):
@@ -194,8 +240,9 @@ REPRODUCTION_TOLERANCES = {
     )
 }
 if REPRODUCTION["tolerance"] > REPRODUCTION["partly_tolerance"]:
-    raise ValueError(
-        "config: reproduction.tolerance must not exceed reproduction.partly_tolerance"
+    refuse(
+        f"reproduction.tolerance = {REPRODUCTION['tolerance']!r} must not exceed "
+        f"reproduction.partly_tolerance = {REPRODUCTION['partly_tolerance']!r}"
     )
 # maximum densities for the study's smallest aggregate and a larger one
 REPRODUCTION_MIN_PARTICLES = sorted(

@@ -40,14 +40,18 @@ def _apply_overrides(raw: dict, overrides: list[str]) -> dict:
             target = target.setdefault(part, {})
             if not isinstance(target, dict):
                 raise ConfigError(f"--set {key}: {part} is not a section")
-        target[parts[-1]] = yaml.safe_load(value)
+        try:
+            target[parts[-1]] = yaml.safe_load(value)
+        except yaml.YAMLError as error:
+            raise ConfigError(f"--set {key}: value {value!r} is not valid YAML: {' '.join(str(error).split())}") from None
     return raw
 
 
 def run(args: argparse.Namespace) -> int:
     import yaml
 
-    from claysed.engine import load_config, simulate
+    from claysed.engine import simulate
+    from claysed.engine.config import load_config, yaml_error_message
     from claysed.engine.output import to_dataset, write_netcdf
     from claysed.errors import ConfigError
 
@@ -56,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         raw = yaml.safe_load(args.config.read_text()) or {}
     except yaml.YAMLError as error:
-        raise ConfigError(f"config file {str(args.config)!r} is not valid YAML: {error}") from None
+        raise ConfigError(yaml_error_message(args.config, error)) from None
     if not isinstance(raw, dict):
         raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
     config = load_config(_apply_overrides(raw, args.set))

@@ -154,16 +154,38 @@ _CHOICES: dict[str, tuple[str, ...]] = {
 }
 
 
+def allowed_range(key: str) -> str:
+    """The allowed range of a bounded float key, as printed in messages: ``(0, 10]``."""
+    low, high, inclusive = _RANGES[key]
+    return f"{'[' if inclusive else '('}{low:g}, {high:g}]"
+
+
+def yaml_error_message(path: str | Path, error: Exception) -> str:
+    """One line naming the file and where PyYAML stopped (its own message spans lines)."""
+    return f"config file {str(path)!r} is not valid YAML: {' '.join(str(error).split())}"
+
+
 def _check_float(key: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{key} must be a number, got {value!r}")
-    value = float(value)
+        raise ConfigError(f"{key} must be a number in the allowed range {allowed_range(key)}, got {value!r}")
+    try:
+        value = float(value)
+    except OverflowError:  # an integer too large for a float
+        value = math.inf
     low, high, inclusive = _RANGES[key]
     ok_low = value >= low if inclusive else value > low
     if not (math.isfinite(value) and ok_low and value <= high):
-        bracket = "[" if inclusive else "("
-        raise ConfigError(f"{key} = {value!r} is outside the allowed range {bracket}{low:g}, {high:g}]")
+        raise ConfigError(f"{key} = {value!r} is outside the allowed range {allowed_range(key)}")
     return value
+
+
+def _allowed(full: str, key: str, default: Any) -> str:
+    """What a key accepts, for the message refusing an empty value."""
+    if full in _CHOICES:
+        return f"one of {', '.join(_CHOICES[full])}"
+    if full in _RANGES:
+        return f"a number in {allowed_range(full)}"
+    return f"like the default {default!r}"
 
 
 def _check_section(name: str, cls: type, raw: Any) -> Any:
@@ -172,16 +194,16 @@ def _check_section(name: str, cls: type, raw: Any) -> Any:
     if not isinstance(raw, Mapping):
         raise ConfigError(f"{name} must be a mapping of keys to values, got {type(raw).__name__}")
     known = {f.name: f for f in fields(cls)}
-    unknown = sorted(set(raw) - set(known))
+    unknown = sorted(map(str, set(raw) - set(known)))
     if unknown:
-        raise ConfigError(f"unknown key(s) in {name}: {', '.join(map(str, unknown))}; known keys: {', '.join(known)}")
+        raise ConfigError(f"unknown key(s) in {name}: {', '.join(unknown)}; known keys: {', '.join(known)}")
     values: dict[str, Any] = {}
     for key, f in known.items():
         full = f"{name}.{key}"
         value = raw.get(key, f.default)
         if value is None:
             if f.default is not None:
-                raise ConfigError(f"{full} must not be empty (default {f.default!r})")
+                raise ConfigError(f"{full} must not be empty: {_allowed(full, key, f.default)}")
         elif full in _CHOICES:
             if value not in _CHOICES[full]:
                 raise ConfigError(f"{full} = {value!r} is not one of {', '.join(_CHOICES[full])}")
@@ -222,15 +244,15 @@ def load_config(raw: Mapping[str, Any] | str | Path | None = None) -> RunConfig:
         try:
             raw = yaml.safe_load(path.read_text()) or {}
         except yaml.YAMLError as error:
-            raise ConfigError(f"config file {str(path)!r} is not valid YAML: {error}") from None
+            raise ConfigError(yaml_error_message(path, error)) from None
     if not isinstance(raw, Mapping):
         raise ConfigError("a run config must be a mapping with sections physics, particles, domain, numerics")
-    unknown = sorted(set(raw) - set(_SECTIONS) - {"seed"})
+    unknown = sorted(map(str, set(raw) - set(_SECTIONS) - {"seed"}))
     if unknown:
-        raise ConfigError(f"unknown top-level key(s): {', '.join(map(str, unknown))}; known: {', '.join(_SECTIONS)}, seed")
+        raise ConfigError(f"unknown top-level key(s): {', '.join(unknown)}; known: {', '.join(_SECTIONS)}, seed")
     seed = raw.get("seed", 1)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ConfigError(f"seed must be a non-negative whole number, got {seed!r}")
+        raise ConfigError(f"seed must be a whole number >= 0, got {seed!r}")
     sections = {name: _check_section(name, cls, raw.get(name)) for name, cls in _SECTIONS.items()}
     config = RunConfig(seed=seed, **sections)
     _check_consistency(config)
@@ -255,11 +277,17 @@ def _check_consistency(config: RunConfig) -> None:
             f"numerics.frame_interval = {n.frame_interval:g} s exceeds numerics.duration = {n.duration:g} s"
         )
     if n.min_time_step >= n.max_time_step:
-        raise ConfigError("numerics.min_time_step must be smaller than numerics.max_time_step")
+        raise ConfigError(
+            f"numerics.min_time_step = {n.min_time_step:g} s must be smaller than "
+            f"numerics.max_time_step = {n.max_time_step:g} s"
+        )
     if n.capture_gap <= config.physics.born_gap:
         raise ConfigError(
             f"numerics.capture_gap = {n.capture_gap:g} m must exceed physics.born_gap = "
             f"{config.physics.born_gap:g} m (pairs bond before they reach the Born wall)"
         )
     if n.capture_gap >= n.interaction_cutoff:
-        raise ConfigError("numerics.capture_gap must be smaller than numerics.interaction_cutoff")
+        raise ConfigError(
+            f"numerics.capture_gap = {n.capture_gap:g} m must be smaller than "
+            f"numerics.interaction_cutoff = {n.interaction_cutoff:g} m"
+        )
