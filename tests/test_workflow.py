@@ -16,6 +16,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -301,3 +302,16 @@ def test_killed_simulation_resumes(tmp_path):
     log = (cwd / "results/logs/simulate/ionic_strength=0.001/surface_potential=0.05/seed=1.log")
     assert "resumed from" in log.read_text()
     assert (run / "trajectory.nc").is_file() and not list(run.glob("*.checkpoint-*.npz"))
+    # the same config run without interruption, in a second copy: identical data variables
+    clean = copy_workflow(tmp_path / "uninterrupted")
+    shutil.copy(cfg, clean / "config/resume.yaml")
+    snakemake(clean, target, "--cores", "1", "--configfile", "config/resume.yaml")
+    import xarray as xr
+
+    with (xr.open_dataset(run / "trajectory.nc", decode_times=False) as resumed,
+          xr.open_dataset(clean / target, decode_times=False) as uninterrupted):
+        assert set(resumed.variables) == set(uninterrupted.variables)
+        assert resumed.sizes["time"] == 21  # 2 s in frames of 0.1 s
+        for name in resumed.variables:
+            assert np.array_equal(resumed[name].values, uninterrupted[name].values, equal_nan=True), name
+        assert resumed.attrs["counter.steps"] == uninterrupted.attrs["counter.steps"]
