@@ -143,3 +143,33 @@ def test_truncated_trajectory_fails_the_analyse_job_naming_the_file(trajectory, 
     log = (cwd / "results/logs/analyse/ionic_strength=0.001/surface_potential=0.05/seed=1.log").read_text()
     assert f"{run}/trajectory.nc: not a readable netCDF trajectory" in log, log[-2000:]
     assert not (cwd / run / "aggregates.csv").exists()
+
+
+def test_rerun_gives_identical_data_variables(trajectory, tmp_path):
+    """Determinism across processes: the same config and seed, run again by the command,
+    write the same data variables bit for bit (attributes such as wall_time differ)."""
+    from claysed.analysis import read_trajectory
+
+    (tmp_path / "run.yaml").write_text(yaml.safe_dump(TINY_RUN))
+    done = subprocess.run([*CLAYSED, "simulate", str(tmp_path / "run.yaml"), "-o", str(tmp_path / "again.nc"),
+                           "--quiet"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    first, again = read_trajectory(trajectory), read_trajectory(tmp_path / "again.nc")
+    assert set(first.variables) == set(again.variables) and len(first.variables) >= 8
+    for name in first.variables:
+        assert np.array_equal(first[name].values, again[name].values, equal_nan=True), name
+        assert first[name].dtype == again[name].dtype, name
+
+
+@pytest.mark.xfail(strict=True, reason="run._read_checkpoint catches OSError/ValueError/KeyError but not "
+                   "zipfile.BadZipFile, which np.load raises for a truncated .npz: a traceback, not a message")
+def test_truncated_checkpoint_is_a_clear_error(tmp_path):
+    (tmp_path / "run.yaml").write_text(yaml.safe_dump(TINY_RUN))
+    checkpoint = tmp_path / "run.checkpoint.npz"
+    np.savez(checkpoint, x=np.arange(1000.0))
+    data = checkpoint.read_bytes()
+    checkpoint.write_bytes(data[: len(data) // 2])  # what a full disk leaves
+    done = subprocess.run([*CLAYSED, "simulate", str(tmp_path / "run.yaml"), "-o", str(tmp_path / "t.nc"),
+                           "--checkpoint", str(checkpoint), "--resume", "--quiet"], capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert f"checkpoint {str(checkpoint)!r} cannot be read" in done.stderr
