@@ -191,7 +191,7 @@ def assert_no_claysed_traceback(text: str) -> None:
     assert not re.search(r'File "[^"]*src/claysed/', text), text[-3000:]
 
 
-def test_there_are_at_least_twenty_cases():
+def test_the_suite_holds_enough_distinct_cases():
     assert len(CASES) >= 30 and len(SIMULATE_CASES) >= 15
     assert len({c.id for c in CASES}) == len(CASES)
 

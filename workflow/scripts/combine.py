@@ -7,6 +7,7 @@ import pandas as pd
 
 from claysed.analysis import final_frame
 from claysed.analysis.experimental import compare, load_experimental
+from claysed.analysis.io import write_text_atomic
 from claysed.analysis.statistics import condition_summary
 from claysed.figures.max_density import max_density_table
 
@@ -36,5 +37,5 @@ tables = {
     "max_density": max_density_table(aggregates, timeseries),
 }
 for name, table in tables.items():
-    table.to_csv(snakemake.output[name], index=False)
+    write_text_atomic(snakemake.output[name], table.to_csv(index=False))
     logging.info("%s: %d rows -> %s", name, len(table), snakemake.output[name])

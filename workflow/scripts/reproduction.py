@@ -9,6 +9,7 @@ import pandas as pd
 
 from claysed.analysis import read_trajectory
 from claysed.analysis.experimental import load_experimental
+from claysed.analysis.io import write_text_atomic
 from claysed.analysis.reproduction import (Tolerances, barrier_table, dataset_metrics,
                                            render_discussion, reproduction_table, rst_to_html,
                                            seed_spread, time_scales)
@@ -31,15 +32,15 @@ barriers = barrier_table(p.physics, p.conditions)
 info = {"preset": p.preset, "note": p.note, "duration": p.duration,
         "min_particles": p.min_particles, "tolerances": p.tolerances,
         "time_scales": time_scales(p.physics, p.duration, max(heights))}
-metrics.to_csv(out.metrics, index=False)
-seed_spread(metrics).to_csv(out.spread, index=False)
-table.to_csv(out.table, index=False)
-barriers.to_csv(out.barriers, index=False)
-Path(out.info).write_text(json.dumps(info, indent=2) + "\n")
+write_text_atomic(out.metrics, metrics.to_csv(index=False))
+write_text_atomic(out.spread, seed_spread(metrics).to_csv(index=False))
+write_text_atomic(out.table, table.to_csv(index=False))
+write_text_atomic(out.barriers, barriers.to_csv(index=False))
+write_text_atomic(out.info, json.dumps(info, indent=2) + "\n")
 rst = render_discussion(Path(snakemake.input.template).read_text(), [
     {"name": p.preset, "note": p.note, "table": table, "metrics": metrics,
      "barriers": barriers, "info": info}])
-Path(out.rst).write_text(rst)
-Path(out.html).write_text(rst_to_html(rst))
+write_text_atomic(out.rst, rst)
+write_text_atomic(out.html, rst_to_html(rst))
 logging.info("%s: %d runs, %d claim rows; verdicts %s", p.preset, len(p.runs), len(table),
              table["verdict"].value_counts().to_dict())

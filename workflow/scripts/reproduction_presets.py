@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from claysed.analysis.io import write_text_atomic
 from claysed.analysis.reproduction import render_discussion, rst_to_html
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log too
@@ -20,8 +21,8 @@ for table_path in snakemake.input.tables:
                     "metrics": pd.read_csv(folder / "reproduction_runs.csv"),
                     "barriers": pd.read_csv(folder / "reproduction_barriers.csv")})
 combined = pd.concat([p["table"] for p in presets], ignore_index=True)
-combined.to_csv(snakemake.output.table, index=False)
+write_text_atomic(snakemake.output.table, combined.to_csv(index=False))
 rst = render_discussion(Path(snakemake.input.template).read_text(), presets)
-Path(snakemake.output.rst).write_text(rst)
-Path(snakemake.output.html).write_text(rst_to_html(rst))
+write_text_atomic(snakemake.output.rst, rst)
+write_text_atomic(snakemake.output.html, rst_to_html(rst))
 logging.info("%d presets, %d rows -> %s", len(presets), len(combined), snakemake.output.table)

@@ -118,7 +118,10 @@ def analyse_trajectory(path, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
                            aggregate_source)
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
+def write_text_atomic(path, text: str) -> None:
+    """Write ``text`` to a temporary file beside ``path``, then rename it onto ``path``: a
+    reader never sees half a file, and a crash leaves at most a hidden temporary."""
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     tmp.write_text(text)
@@ -139,8 +142,8 @@ def write_tables(outdir, aggregates: pd.DataFrame, timeseries: pd.DataFrame,
         "timeseries": outdir / TIMESERIES_FILE,
         "sidecar": outdir / SIDECAR_FILE,
     }
-    _atomic_write_text(paths["aggregates"], aggregates.to_csv(index=False))
-    _atomic_write_text(paths["timeseries"], timeseries.to_csv(index=False))
+    write_text_atomic(paths["aggregates"], aggregates.to_csv(index=False))
+    write_text_atomic(paths["timeseries"], timeseries.to_csv(index=False))
     sidecar = {
         "claysed_version": __version__,
         "parameters": parameters or {},
@@ -150,7 +153,7 @@ def write_tables(outdir, aggregates: pd.DataFrame, timeseries: pd.DataFrame,
         },
         "definitions": "docs/analysis.md",
     }
-    _atomic_write_text(paths["sidecar"], json.dumps(sidecar, indent=2) + "\n")
+    write_text_atomic(paths["sidecar"], json.dumps(sidecar, indent=2) + "\n")
     return paths
 
 
