@@ -146,6 +146,6 @@ def test_non_finite_force_names_particle_and_value(tmp_path, capsys, monkeypatch
     message = diagnostic(capsys)
     assert status == 2
     assert "non-finite force" in message and re.search(r"particle [01];", message)
-    assert "nan" in message.split("value = ")[1].lower()
+    assert message.endswith("force value = nan N"), message
     assert simulated_time(message) == 0.0
     assert_no_output(out)
