@@ -161,8 +161,6 @@ def test_rerun_gives_identical_data_variables(trajectory, tmp_path):
         assert first[name].dtype == again[name].dtype, name
 
 
-@pytest.mark.xfail(strict=True, reason="run._read_checkpoint catches OSError/ValueError/KeyError but not "
-                   "zipfile.BadZipFile, which np.load raises for a truncated .npz: a traceback, not a message")
 def test_truncated_checkpoint_is_a_clear_error(tmp_path):
     (tmp_path / "run.yaml").write_text(yaml.safe_dump(TINY_RUN))
     checkpoint = tmp_path / "run.checkpoint.npz"

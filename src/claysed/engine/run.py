@@ -15,6 +15,8 @@ import math
 import os
 import sys
 import time as wallclock
+import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -188,7 +190,7 @@ def _read_checkpoint(path: Path, digest: str):
         if int(data["version"]) != CHECKPOINT_VERSION or str(data["digest"]) != digest:
             raise ConfigError(f"checkpoint {str(path)!r} belongs to a different config; delete it to start over")
         return {k: data[k] for k in data.files}
-    except (OSError, ValueError, KeyError) as error:
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as error:  # truncated, garbled
         raise ConfigError(f"checkpoint {str(path)!r} cannot be read ({error}); delete it to start over") from None
 
 
