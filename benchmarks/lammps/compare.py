@@ -181,7 +181,7 @@ def claysed_pair_forces(args, sys_):
     fx, fy = np.zeros(n), np.zeros(n)
     kernels.pair_forces(x, y, r, sys_["psi"], label, mobility, start, idx, tstart, tpair, params, flags, fx, fy,
                         np.zeros(idx.size, np.uint8), np.empty(idx.size), np.empty(idx.size),
-                        kernels.chunk_bounds(n, 1))
+                        kernels.chunk_bounds(n, 1), True)
     return fx, fy
 
 

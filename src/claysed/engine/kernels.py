@@ -315,7 +315,7 @@ def _gather_rows(lo, hi, tstart, tpair, pfx, pfy, fx, fy):
 
 @numba.njit(cache=True, parallel=True)
 def _pair_forces_chunked(bounds, x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
-                         fx, fy, capture, pfx, pfy):
+                         fx, fy, capture, pfx, pfy, gather):
     """:func:`_pair_rows` then :func:`_gather_rows` over the row ranges ``bounds[c]..bounds[c+1]``
     in parallel; per-chunk results reduced in chunk order."""
     nchunks = bounds.size - 1
@@ -327,8 +327,9 @@ def _pair_forces_chunked(bounds, x, y, radius, psi, label, mobility, start, idx,
         rates[c], counts[c], gaps[c], where[c] = _pair_rows(bounds[c], bounds[c + 1], x, y, radius, psi, label,
                                                             mobility, start, idx, params, flags, fx, fy,
                                                             capture, pfx, pfy)
-    for c in numba.prange(nchunks):
-        _gather_rows(bounds[c], bounds[c + 1], tstart, tpair, pfx, pfy, fx, fy)
+    if gather:
+        for c in numba.prange(nchunks):
+            _gather_rows(bounds[c], bounds[c + 1], tstart, tpair, pfx, pfy, fx, fy)
     max_rate, num_capture, min_gap, min_t = 0.0, 0, np.inf, -1
     for c in range(nchunks):
         max_rate = max(max_rate, rates[c])
@@ -340,11 +341,13 @@ def _pair_forces_chunked(bounds, x, y, radius, psi, label, mobility, start, idx,
 
 @numba.njit(cache=True)
 def pair_forces(x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
-                fx, fy, capture, pfx, pfy, bounds):
+                fx, fy, capture, pfx, pfy, bounds, gather):
     """Accumulate pair forces into fx, fy (which must hold the external forces already).
 
-    Flags pairs that bond now in ``capture`` (CAPTURE_PRIMARY or CAPTURE_SECONDARY); ``pfx``, ``pfy`` (one per pair) are
-    scratch.  ``bounds`` (int64[chunks+1], from 0 to n) splits the rows into chunks that run
+    Flags pairs that bond now in ``capture`` (CAPTURE_PRIMARY or CAPTURE_SECONDARY).
+    ``pfx``, ``pfy`` (one per pair) hold each pair's force on j; with ``gather`` False they
+    are left for the caller to add (:func:`euler_singletons` does, in its own pass, which
+    saves a parallel region per step).  ``bounds`` (int64[chunks+1], from 0 to n) splits the rows into chunks that run
     in parallel when there is more than one.  Each particle's force is summed by one
     thread in a fixed order (its own row, then its column in increasing i), so the result
     is bit-identical for any chunking and thread count.  Returns (largest relaxation rate,
@@ -353,11 +356,12 @@ def pair_forces(x, y, radius, psi, label, mobility, start, idx, tstart, tpair, p
     if bounds.size > 2:
         max_rate, num_capture, min_gap, min_t = _pair_forces_chunked(
             bounds, x, y, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags,
-            fx, fy, capture, pfx, pfy)
+            fx, fy, capture, pfx, pfy, gather)
     else:
         max_rate, num_capture, min_gap, min_t = _pair_rows(0, n, x, y, radius, psi, label, mobility, start, idx,
                                                            params, flags, fx, fy, capture, pfx, pfy)
-        _gather_rows(0, n, tstart, tpair, pfx, pfy, fx, fy)
+        if gather:
+            _gather_rows(0, n, tstart, tpair, pfx, pfy, fx, fy)
     min_i, min_j = -1, -1
     if min_t >= 0:
         min_i = np.searchsorted(start, min_t, side="right") - 1
@@ -591,11 +595,13 @@ def merge_clusters(x, label, mobile, a_particle, b_particle, box_w, periodic):
 
 
 @numba.njit(cache=True)
-def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt):
-    """Particles lo..hi-1 when every cluster is a single particle: check the force is
-    finite, move by F/zeta dt (explicit Euler), enforce the walls, as
+def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy, x_ref, y_ref, params, flags,
+                dt):
+    """Particles lo..hi-1 when every cluster is a single particle, in one pass: add the
+    pair forces left by :func:`pair_forces` with ``gather`` False (as :func:`_gather_rows`),
+    check the force is finite, move by F/zeta dt (explicit Euler) and enforce the walls, as
     :func:`cluster_velocities`, :func:`move_clusters` and :func:`enforce_walls` do for
-    singletons, in one pass.  Returns (largest squared displacement since (x_ref, y_ref),
+    singletons.  Returns (largest squared displacement since (x_ref, y_ref),
     first particle with a non-finite force or -1)."""
     side = flags[F_PERIODIC] == 0
     top = flags[F_TOP_WALL] == 1
@@ -604,6 +610,10 @@ def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params
     moved_sq = 0.0
     bad = -1
     for i in range(lo, hi):
+        for s in range(tstart[i], tstart[i + 1]):
+            t = tpair[s]
+            fx[i] += pfx[t]
+            fy[i] += pfy[t]
         if not (math.isfinite(fx[i]) and math.isfinite(fy[i])):
             if bad < 0:
                 bad = i
@@ -623,13 +633,14 @@ def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params
 
 
 @numba.njit(cache=True, parallel=True)
-def _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt):
+def _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy, x_ref, y_ref, params, flags,
+                   dt):
     nchunks = bounds.size - 1
     moved = np.zeros(nchunks)
     bad = np.empty(nchunks, np.int64)
     for c in numba.prange(nchunks):
         moved[c], bad[c] = _euler_rows(bounds[c], bounds[c + 1], x, y, radius, zeta, mobile, fx, fy,
-                                       x_ref, y_ref, params, flags, dt)
+                                       tstart, tpair, pfx, pfy, x_ref, y_ref, params, flags, dt)
     first = -1
     for c in range(nchunks):
         if first < 0 and bad[c] >= 0:
@@ -638,12 +649,15 @@ def _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, par
 
 
 @numba.njit(cache=True)
-def euler_singletons(x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt, bounds):
+def euler_singletons(x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy, x_ref, y_ref, params, flags, dt,
+                     bounds):
     """:func:`_euler_rows` over all particles, in parallel chunks when ``bounds`` has more
     than one (bit-identical either way)."""
     if bounds.size > 2:
-        return _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt)
-    return _euler_rows(0, x.size, x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt)
+        return _euler_chunked(bounds, x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy, x_ref, y_ref,
+                              params, flags, dt)
+    return _euler_rows(0, x.size, x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy, x_ref, y_ref, params,
+                       flags, dt)
 
 
 @numba.njit(cache=True)
@@ -746,7 +760,7 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
         external_forces(weight, fx, fy)
         rate, num_capture, min_gap, gi, gj = pair_forces(x, y, radius, psi, label, mobility, start, idx,
                                                          tstart, tpair, params, flags, fx, fy, capture,
-                                                         pfx, pfy, bounds)
+                                                         pfx, pfy, bounds, not fused)
         if num_capture > 0:
             for i in range(n):
                 for k in range(start[i], start[i + 1]):
@@ -776,8 +790,8 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
             return FAULT_BORN_PENETRATION, t
         if fused:
             dt = min(params[P_DT_FIXED], t_end - t)
-            moved_sq, bad = euler_singletons(x, y, radius, zeta, mobile, fx, fy, x_ref, y_ref, params, flags, dt,
-                                             bounds)
+            moved_sq, bad = euler_singletons(x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, pfy,
+                                             x_ref, y_ref, params, flags, dt, bounds)
             if bad >= 0:
                 fault[0], fault[1], fault[2], fault[3] = t, bad, -1, fx[bad] if not math.isfinite(fx[bad]) else fy[bad]
                 return FAULT_NONFINITE_FORCE, t
@@ -819,7 +833,7 @@ def advance(x, y, radius, psi, zeta, rot_drag, weight, label, mobile, bond_time,
         cluster_geometry(xp, yp, zeta, rot_drag, label, mobile, czeta, cxp, cyp, cxip, mobility, singletons)
         external_forces(weight, fx, fy)
         pair_forces(xp, yp, radius, psi, label, mobility, start, idx, tstart, tpair, params, flags, fx, fy,
-                    capture_p, pfx, pfy, bounds)
+                    capture_p, pfx, pfy, bounds, True)
         cluster_velocities(xp, yp, label, mobile, cxp, cyp, czeta, cxip, fx, fy, cfxp, cfyp, ctqp, vx, vy,
                            singletons)
         for c in range(n):
