@@ -116,3 +116,25 @@ def test_force_chunks_serial_below_threshold_and_capped_by_numba_threads():
     assert bounds.size - 1 == numba.get_num_threads()
     assert bounds[0] == 0 and bounds[-1] == n and np.all(np.diff(bounds) > 0)
     assert run.force_chunks(n, 1).tolist() == [0, n]
+
+
+def test_cli_threads_option(tmp_path):
+    import subprocess
+    import sys
+
+    import xarray as xr
+    import yaml
+
+    cfg = tmp_path / "run.yaml"
+    cfg.write_text(yaml.safe_dump({"particles": {"num_particles": 20}, "numerics": {"duration": 0.2}}))
+    cli = [sys.executable, "-m", "claysed.cli", "simulate", str(cfg), "--quiet"]
+    bad = subprocess.run([*cli, "-o", str(tmp_path / "bad.nc"), "--threads", "0"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--threads must be a whole number >= 1" in bad.stderr
+    assert "Traceback" not in bad.stderr and not (tmp_path / "bad.nc").exists()
+    outs = []
+    for threads in ("1", "2"):
+        out = tmp_path / f"t{threads}.nc"
+        subprocess.run([*cli, "-o", str(out), "--threads", threads], check=True)
+        with xr.open_dataset(out, decode_times=False) as ds:
+            outs.append(ds[["x", "y", "aggregate_id"]].load())
+    xr.testing.assert_equal(outs[0], outs[1])  # data, not the wall-time and history attributes

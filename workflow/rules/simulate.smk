@@ -10,6 +10,8 @@ rule simulate:
         f"{RESULTS}/benchmarks/simulate/{POINT}/seed={{seed}}.tsv"
     conda:
         "../envs/claysed.yaml"
+    # Threads of the pair-force loop (used from 2,000 particles on; the trajectory does not
+    # depend on them).  Raise with --set-threads simulate=N only on otherwise idle cores.
     threads: 1
     # Measured on the default config: <= 12 s and ~250 MB per run; generous margins for a
     # cluster (runtime in minutes).  Override per cluster in the profile (set-resources).

@@ -20,6 +20,7 @@ for stale in output.parent.glob(f"{output.stem}.checkpoint-*.npz"):
         logging.info("removing checkpoint of another config: %s", stale)
         stale.unlink()
 logging.info("run config: %s", snakemake.params.run)
-trajectory = simulate(config, checkpoint=checkpoint, resume=True, progress=True)
+# the rule's threads (1 by default; --set-threads simulate=N for large systems on idle cores)
+trajectory = simulate(config, checkpoint=checkpoint, resume=True, progress=True, threads=snakemake.threads)
 write_netcdf(to_dataset(trajectory), output)
 logging.info("counters %s, wall time %.1f s; wrote %s", trajectory.counters, trajectory.wall_time, output)

@@ -20,9 +20,23 @@ def add_parser(subparsers) -> None:
                         help="checkpoint file (default: OUTPUT with suffix .checkpoint.npz)")
     parser.add_argument("--resume", action="store_true", help="continue from the checkpoint if it exists")
     parser.add_argument("--quiet", action="store_true", help="no progress output")
+    parser.add_argument("--threads", type=_threads, default=1,
+                        help="threads of the pair-force loop (default 1; used from 2,000 particles on; at most "
+                        "the cores Numba sees, NUMBA_NUM_THREADS). The trajectory does not depend on it; use "
+                        "more than 1 only on otherwise idle cores (docs/engine.md, Threads)")
     parser.add_argument("--set", metavar="SECTION.KEY=VALUE", action="append", default=[],
                         help="override one config value (YAML syntax), e.g. --set physics.ionic_strength=0.01")
     parser.set_defaults(func=run)
+
+
+def _threads(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"--threads must be a whole number >= 1, got {text!r}")
+    return value
 
 
 def _apply_overrides(raw: dict, overrides: list[str]) -> dict:
@@ -65,7 +79,13 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
     config = load_config(_apply_overrides(raw, args.set))
     checkpoint = args.checkpoint or args.output.with_suffix(".checkpoint.npz")
-    traj = simulate(config, checkpoint=checkpoint, resume=args.resume, progress=not args.quiet)
+    import numba
+
+    if args.threads > numba.get_num_threads():
+        print(f"claysed simulate: --threads {args.threads} is more than the {numba.get_num_threads()} threads "
+              f"Numba has (NUMBA_NUM_THREADS); using {numba.get_num_threads()}", file=sys.stderr)
+    traj = simulate(config, checkpoint=checkpoint, resume=args.resume, progress=not args.quiet,
+                    threads=args.threads)
     write_netcdf(to_dataset(traj), args.output)
     if not args.quiet:
         c = traj.counters
