@@ -65,7 +65,8 @@ def fixed_step() -> None:
     print("threads: row chunks of the pair-force loop and of the Euler pass; the trajectory is bit-identical "
           f"for any count; simulate() runs serially below {PARALLEL_MIN_PARTICLES} particles")
     print(f"{'N':>8} {'threads':>7} {'s/step':>10} {'particle-steps/s':>17} {'speed-up':>8}")
-    for n, steps in ((700, 4000), (7000, 400), (70000, 40)):
+    # enough steps that setup (initial state, first neighbour list), included, is a few %
+    for n, steps in ((700, 20000), (7000, 2000), (70000, 200)):
         serial = None
         for threads in (1, 2):
             if threads > numba.get_num_threads():

@@ -199,7 +199,8 @@ def test_hhf_equal_potential_closed_form(kappa, r1, r2):
         closed = 4 * math.pi * EPS * kappa * a * psi**2 * x / (1 + x)
         got = kernels.double_layer_force(kernels.DL_HHF_CONSTANT_POTENTIAL, d, r1, r2, psi, psi,
                                          kappa, EPS, VT)
-        assert got == pytest.approx(closed, rel=1e-13, abs=1e-300)
+        # abs: beyond kappa d = 600 the kernel returns exactly 0 (no subnormals), < 1e-260 N
+        assert got == pytest.approx(closed, rel=1e-13, abs=1e-250)
 
 
 def test_constant_charge_diverges_at_contact_constant_potential_does_not():
@@ -396,3 +397,17 @@ def test_barrier_is_the_maximum_and_weight_crosses_only_at_low_potential_high_sa
     psi = forcecurves.critical_potential(0.01, 1e-6, A, gaps)
     assert forcecurves.barrier(1e-6, psi, debye_length(0.01), A, gaps)[0] == pytest.approx(
         forces.buoyant_weight(1e-6), rel=1e-3)
+
+
+def test_double_layer_is_exactly_zero_beyond_kappa_d_600_and_normal_below():
+    # Beyond kappa d = 600 the kernels return 0 instead of a subnormal (< 1e-260 of contact)
+    debye = 1e-9
+    for model in ("hhf", "paper_eq1", "lsa"):
+        far = forces.double_layer_force(601e-9, 5e-7, 5e-7, 0.05, 0.05, debye, model)
+        assert far == 0.0
+        assert forces.double_layer_energy(601e-9, 5e-7, 5e-7, 0.05, 0.05, debye, model) == 0.0
+        near = forces.double_layer_force(599e-9, 5e-7, 5e-7, 0.05, 0.05, debye, model)
+        # closed form of all three laws at large kappa d: prefactor x exp(-kappa d), normal number
+        contact = forces.double_layer_force(40e-9, 5e-7, 5e-7, 0.05, 0.05, debye, model)
+        assert near > 2.3e-308
+        np.testing.assert_allclose(near / contact, np.exp(-(599 - 40)), rtol=1e-9)

@@ -81,6 +81,11 @@ GAP_FLOOR = 1e-11
 _HAMAKER_SERIES_Z = 0.05
 _HAMAKER_SERIES_TERMS = 17
 _LN2 = 0.6931471805599453
+# Beyond kappa d = 600 (exp(-kappa d) < 3e-261) every double-layer law, force and energy, is
+# returned as exactly 0: the true value is below 1e-260 of its contact value, and computing it
+# passes through subnormal numbers (prefactor ~1e-12 N times exp(-kappa d) < 1e-296), whose
+# arithmetic is ~100x slower; that made the engine's pair loop 1.6x slower at 0.1 M.
+_KD_NEGLIGIBLE = 600.0
 
 
 @numba.njit(cache=True)
@@ -95,8 +100,10 @@ def _log_one_minus_exp(kd):
 def double_layer_force(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_voltage):
     """Double-layer force (N, positive = repulsive) of law ``model`` at surface gap ``gap``."""
     d = max(gap, GAP_FLOOR)
-    a = r1 * r2 / (r1 + r2)
     kd = kappa * d
+    if kd > _KD_NEGLIGIBLE:
+        return 0.0
+    a = r1 * r2 / (r1 + r2)
     x = math.exp(-kd)
     # 1 - x loses digits only for x near 1; expm1 (a second transcendental) only there
     one_minus_x = 1.0 - x if kd > _LN2 else -math.expm1(-kd)
@@ -119,8 +126,10 @@ def double_layer_force(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_v
 def double_layer_energy(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_voltage):
     """Double-layer energy (J, zero at infinity) of law ``model`` at surface gap ``gap``."""
     d = max(gap, GAP_FLOOR)
-    a = r1 * r2 / (r1 + r2)
     kd = kappa * d
+    if kd > _KD_NEGLIGIBLE:
+        return 0.0
+    a = r1 * r2 / (r1 + r2)
     x = math.exp(-kd)
     if model == DL_HHF_CONSTANT_POTENTIAL:
         s = psi1 + psi2
