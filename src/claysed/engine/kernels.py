@@ -273,7 +273,8 @@ def _pair_rows(lo, hi, x, y, radius, psi, label, mobility, start, idx, params, f
                 continue
             if gap < min_gap:
                 min_gap, min_t = gap, t
-            f = pair_force(gap, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
+            f = pair_force(gap, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k,
+                           dl_model, vdw_model)
             # f > 0 repels: pushes j away from i along the line of centres
             f_over_dist = f / dist
             fx_ij, fy_ij = f_over_dist * dx, f_over_dist * dy
@@ -285,8 +286,10 @@ def _pair_rows(lo, hi, x, y, radius, psi, label, mobility, start, idx, params, f
                 continue
             # stiffness |dF/dgap| by a central difference of the same law
             h = 1e-3 * max(gap, 1e-10)
-            fp = pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
-            fm = pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap, born_k, dl_model, vdw_model)
+            fp = pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap,
+                            born_k, dl_model, vdw_model)
+            fm = pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], kappa, eps_dl, vt, hamaker, born_gap,
+                            born_k, dl_model, vdw_model)
             slope = (fp - fm) / (2.0 * h)
             rate = abs(slope) * (mobility[i] + mobility[j])
             if (bonding and gap >= capture_gap and slope < 0.0 and rate > secondary_rate
@@ -296,7 +299,8 @@ def _pair_rows(lo, hi, x, y, radius, psi, label, mobility, start, idx, params, f
                 continue
             if rate > max_rate:
                 max_rate = rate
-            if bonding and gap < capture_gap and _no_barrier_inside(gap, radius[i], radius[j], psi[i], psi[j], params, flags):
+            if (bonding and gap < capture_gap
+                    and _no_barrier_inside(gap, radius[i], radius[j], psi[i], psi[j], params, flags)):
                 capture[t] = CAPTURE_PRIMARY
                 num_capture += 1
     return max_rate, num_capture, min_gap, min_t
