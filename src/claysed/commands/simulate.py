@@ -15,7 +15,8 @@ def add_parser(subparsers) -> None:
         "domain, numerics, and seed; see docs/engine.md) and write the trajectory as netCDF.",
     )
     parser.add_argument("config", type=Path, help="run config (YAML)")
-    parser.add_argument("-o", "--output", type=Path, required=True, help="trajectory file to write (.nc)")
+    parser.add_argument("-o", "--output", type=Path, required=True,
+                        help="trajectory file to write (.nc); its directory is created if missing")
     parser.add_argument("--checkpoint", type=Path, default=None,
                         help="checkpoint file (default: OUTPUT with suffix .checkpoint.npz)")
     parser.add_argument("--resume", action="store_true", help="continue from the checkpoint if it exists")
@@ -27,6 +28,22 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--set", metavar="SECTION.KEY=VALUE", action="append", default=[],
                         help="override one config value (YAML syntax), e.g. --set physics.ionic_strength=0.01")
     parser.set_defaults(func=run)
+
+
+def _check_writable(path: Path, what: str) -> None:
+    """Refuse, before a long run, an output that could not be written at its end."""
+    import tempfile
+
+    from claysed.errors import ConfigError
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path.parent, prefix=f".{path.name}.probe"):
+            pass
+    except OSError as error:
+        raise ConfigError(f"cannot write the {what} {str(path)!r}: {error.strerror or error}") from None
+    if path.is_dir():
+        raise ConfigError(f"the {what} {str(path)!r} is a directory")
 
 
 def _threads(text: str) -> int:
@@ -79,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
     config = load_config(_apply_overrides(raw, args.set))
     checkpoint = args.checkpoint or args.output.with_suffix(".checkpoint.npz")
+    _check_writable(args.output, "output")
+    _check_writable(checkpoint, "checkpoint")
     import numba
 
     if args.threads > numba.get_num_threads():

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
@@ -165,7 +166,15 @@ def yaml_error_message(path: str | Path, error: Exception) -> str:
     return f"config file {str(path)!r} is not valid YAML: {' '.join(str(error).split())}"
 
 
+# PyYAML follows YAML 1.1, where a number in exponent form without a dot ("1e-3") is read as
+# a string.  Such strings are read as the number they spell, so 1e-3 and 0.001 mean the same
+# in a run config, in --set and in the workflow config (workflow/rules/common.smk).
+EXPONENT_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)[eE][+-]?\d+")
+
+
 def _check_float(key: str, value: Any) -> float:
+    if isinstance(value, str) and EXPONENT_NUMBER.fullmatch(value.strip()):
+        value = float(value)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ConfigError(f"{key} must be a number in the allowed range {allowed_range(key)}, got {value!r}")
     try:
