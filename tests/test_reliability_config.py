@@ -138,6 +138,17 @@ CASES = [
     Case("reproduction-tolerance-negative", "reproduction.tolerance", "[0, inf)",
          {"reproduction": {"tolerance": -0.05}}),
     Case("dpi", "figures.dpi", "[10, 2400]", {"figures": {"dpi": 5}}),
+    # the force study: potentials in mV where V belongs, gap ranges upside down
+    Case("force-grid-potential-in-mV", "force_study.grid.surface_potential[0]", "[-1, 1]",
+         {"force_study": {"grid": {"surface_potential": [50, 100]}}}),
+    Case("force-described-shape-potential-in-mV", "force_study.figure4.described_shape.surface_potential",
+         "[-1, 1]", {"force_study": {"figure4": {"described_shape": {"debye_length": 9e-10,
+                                                                     "surface_potential": 40}}}}),
+    Case("force-gap-range-upside-down", "force_study.gap_min",
+         "must be smaller than force_study.gap_max = 1e-10", {"force_study": {"gap_max": 1e-10}}),
+    Case("force-figure4-gap-range-upside-down", "force_study.figure4.gap_min",
+         "must be smaller than force_study.figure4.gap_max = 6e-09",
+         {"force_study": {"figure4": {"gap_min": 1e-8}}}),
 ]
 CLAIMS = ROOT / "data/experimental/lu2008_text_claims.csv"
 SIMULATE_CASES = [c for c in CASES if c.simulate is not None]

@@ -222,17 +222,36 @@ def test_tiny_study_is_complete(tiny):
     assert planned_jobs(tiny, "--configfile", TINY) == {}
 
 
+FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7",
+               "max_density_figure"}
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("change", [
-    {"figures.dpi": 90},
-    {"figures.figure5.times": [0.0, 0.3]},
-    {"figures.experimental_overlay": False},
+@pytest.mark.parametrize("change, reruns", [
+    ({"figures.dpi": 90}, FIGURE_JOBS),  # every PNG, the Figure 4 ones included
+    ({"figures.figure5.times": [0.0, 0.3]}, {"figure5"}),
+    ({"figures.experimental_overlay": False}, {"figure6", "figure7", "max_density_figure"}),
 ])
-def test_plot_parameter_reruns_only_figures(tiny, change):
+def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
     cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
-    assert jobs, change
-    assert set(jobs) - {"all"} <= {"figure5", "figure6", "figure7", "max_density_figure"}
+    assert set(jobs) == reruns | {"all"}, change
+    assert all(n == 1 for n in jobs.values())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("change, reruns", [
+    ({"force_study.figure4.described_shape": {"debye_length": 1.0e-9, "surface_potential": 0.04}},
+     {"force_figure4_table", "figure4_paper"}),
+    ({"force_study.grid.critical_ionic_strength": [0.01, 0.1]},
+     {"force_study_tables", "figure4_study"}),
+    ({"force_study.born_check.born_stiffness": [50.0]}, {"force_born_check"}),
+    ({"force_study.born_gap": 5.0e-10}, set(FORCE_JOBS)),  # read by every force table
+])
+def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):
+    """Each force rule takes only the part of force_study it reads."""
+    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
+    assert planned_jobs(tiny, "--configfile", str(cfg)) == dict.fromkeys(reruns | {"all"}, 1)
 
 
 @pytest.mark.slow

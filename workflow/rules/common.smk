@@ -80,6 +80,16 @@ elif PRESET is not None:
 else:
     RESULTS = "results"
 FORCE_STUDY = _sorted_plain(config["force_study"])
+# gap ranges of the force tables: the schema checks each bound, not their order
+for _where, _gaps in (
+    ("force_study", FORCE_STUDY),
+    ("force_study.figure4", FORCE_STUDY["figure4"]),
+):
+    if not _gaps["gap_min"] < _gaps["gap_max"]:
+        refuse(
+            f"{_where}.gap_min = {_gaps['gap_min']!r} must be smaller than "
+            f"{_where}.gap_max = {_gaps['gap_max']!r}"
+        )
 SIMULATION = config["simulation"]
 SWEEPS = config["sweeps"]
 SEEDS = [int(s) for s in config["seeds"]]

@@ -1,5 +1,21 @@
 # The force laws and the Figure 4 study (issue 3): tables in <RESULTS>/forces/, figures in
-# <RESULTS>/figures/figure4*.png (RESULTS: common.smk).
+# <RESULTS>/figures/figure4*.png (RESULTS: common.smk).  Each rule gets only the keys of
+# force_study its script reads (parts of the sorted plain FORCE_STUDY of common.smk), so
+# that changing one key reruns only the jobs that depend on it.
+FORCE_FIGURE4 = {k: FORCE_STUDY[k] for k in ("figure4", "born_gap", "born_stiffness")}
+FORCE_GRID = {
+    k: FORCE_STUDY[k]
+    for k in (
+        "grid",
+        "gap_min",
+        "gap_max",
+        "num_gaps",
+        "double_layer_model",
+        "born_gap",
+        "born_stiffness",
+    )
+}
+FORCE_BORN_CHECK = {k: FORCE_STUDY[k] for k in ("born_check", "born_gap")}
 
 
 localrules:
@@ -25,7 +41,7 @@ rule force_figure4_table:
     conda:
         "../envs/claysed.yaml"
     params:
-        study=FORCE_STUDY,
+        study=FORCE_FIGURE4,
     script:
         "../scripts/force_figure4_table.py"
 
@@ -50,7 +66,7 @@ rule force_study_tables:
     conda:
         "../envs/claysed.yaml"
     params:
-        study=FORCE_STUDY,
+        study=FORCE_GRID,
     script:
         "../scripts/force_study_tables.py"
 
@@ -69,7 +85,7 @@ rule force_born_check:
     conda:
         "../envs/claysed.yaml"
     params:
-        study=FORCE_STUDY,
+        study=FORCE_BORN_CHECK,
     script:
         "../scripts/force_born_check.py"
 
@@ -90,6 +106,8 @@ rule figure4_paper:
         f"{RESULTS}/benchmarks/forces/figure4_paper.tsv"
     conda:
         "../envs/claysed.yaml"
+    params:
+        dpi=FIGURES["dpi"],
     script:
         "../scripts/figure4_paper.py"
 
@@ -115,5 +133,7 @@ rule figure4_study:
         f"{RESULTS}/benchmarks/forces/figure4_study.tsv"
     conda:
         "../envs/claysed.yaml"
+    params:
+        dpi=FIGURES["dpi"],
     script:
         "../scripts/figure4_study.py"

@@ -64,7 +64,7 @@ properties:
         properties:
           diameter: {description: "particle diameter [m]", type: number, exclusiveMinimum: 0, default: 1.0e-6}
           debye_length: {description: "Debye length [m]", type: number, exclusiveMinimum: 0, default: 5.0e-9}
-          surface_potential: {description: "surface potential [V]", type: number, default: 0.5}
+          surface_potential: {description: "surface potential [V]", type: number, minimum: -1, maximum: 1, default: 0.5}
           hamaker_constant: {description: "Hamaker constant [J]", type: number, minimum: 0, default: 2.2e-20}
           gap_min: {description: "smallest gap [m]", type: number, minimum: 0, default: 5.0e-11}
           gap_max: {description: "largest gap [m]", type: number, exclusiveMinimum: 0, default: 6.0e-9}
@@ -75,7 +75,7 @@ properties:
             default: {debye_length: 9.0e-10, surface_potential: 0.04}
             properties:
               debye_length: {description: "Debye length [m]", type: number, exclusiveMinimum: 0}
-              surface_potential: {description: "surface potential [V]", type: number}
+              surface_potential: {description: "surface potential [V]", type: number, minimum: -1, maximum: 1}
             required: [debye_length, surface_potential]
             additionalProperties: false
         additionalProperties: false
@@ -86,13 +86,13 @@ properties:
           ionic_strength:
             description: ionic strengths of a 1:1 salt [mol/L]
             type: array
-            items: {type: number, exclusiveMinimum: 0}
+            items: {type: number, exclusiveMinimum: 0, maximum: 10}
             minItems: 1
             default: [0.001, 0.01, 0.1, 1.0]
           surface_potential:
             description: surface potentials [V]
             type: array
-            items: {type: number}
+            items: {type: number, minimum: -1, maximum: 1}
             minItems: 1
             default: [0.05, 0.10, 0.15, 0.20, 0.25]
           diameter:
@@ -109,7 +109,7 @@ properties:
           critical_ionic_strength:
             description: ionic strengths for the critical potential [mol/L]
             type: array
-            items: {type: number, exclusiveMinimum: 0}
+            items: {type: number, exclusiveMinimum: 0, maximum: 10}
             default: [0.001, 0.01, 0.1, 0.3, 1.0]
         additionalProperties: false
       born_check:

@@ -9,5 +9,5 @@ from claysed.figures import fig4, style
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
 table = pd.read_csv(snakemake.input.table)
 shape = pd.read_csv(snakemake.input.shape)
-style.save(fig4.paper_figure(table, shape), snakemake.output[0])
+style.save(fig4.paper_figure(table, shape), snakemake.output[0], dpi=snakemake.params.dpi)
 logging.info("wrote %s", snakemake.output[0])
