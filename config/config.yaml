@@ -44,7 +44,7 @@ force_study:
     gap_max: 6.0e-9
     num_gaps: 600
     # A second panel with parameters that do give the shape the paper's text describes
-    # (attraction at 6-10 Angstrom, repulsive peak near 15 Angstrom); ../shared/PHYSICS.md
+    # (attraction at 6-10 Angstrom, repulsive peak near 15 Angstrom); docs/physics-notes.md
     # estimate, checked in the figure.  Set to null to omit.
     described_shape:
       debye_length: 9.0e-10
@@ -105,7 +105,7 @@ simulation:
     born_stiffness: 100.0
     # Scales the double-layer prefactor only.  1 is the physics; 1/78.36 = 0.01276 tests the
     # "relative permittivity left out of the prefactor" reading of the paper
-    # (../shared/PHYSICS.md section 2); label any such run as that hypothesis.
+    # (docs/physics-notes.md section 2); label any such run as that hypothesis.
     double_layer_prefactor_scale: 1.0
   particles:
     # 700 particles as in the paper.  Fewer run faster but give fewer aggregates per run.
@@ -173,7 +173,7 @@ simulation:
 # point in both is run once).  mode "cross": every ionic strength with every potential.
 # The paper never states the fixed value of the other parameter in either sweep.  With its
 # parameters taken literally, settling crosses the double-layer barrier only at 50 mV and
-# 1 M (../shared/PHYSICS.md section 2; results/forces/critical_potentials.csv), so the
+# 1 M (docs/physics-notes.md section 2; results/forces/critical_potentials.csv), so the
 # fixed values below, 0.05 V for the ionic-strength sweep and 1.0 M for the potential
 # sweep, are the ones that give the most aggregation along each sweep.
 sweeps:

@@ -1,7 +1,7 @@
 # Preset "eps_r_omitted": a HYPOTHESIS ABOUT THE ORIGINAL CODE, NOT PHYSICS.
 #   snakemake --cores 2 --configfile config/presets/eps_r_omitted.yaml
 #   -> results/presets/eps_r_omitted/
-# The guess (../shared/PHYSICS.md section 2): the original program multiplied the
+# The guess (docs/physics-notes.md section 2): the original program multiplied the
 # double-layer prefactor by eps_0 instead of eps_0 eps_r (the relative permittivity left out
 # of the prefactor but kept in the Debye length), a double layer 78.36 times too weak.
 # Nothing in the paper says so; it is tested because it is one way the paper's printed

@@ -7,7 +7,7 @@
 # paper's 50-250 mV the nonlinear double layer saturates, which LSA captures: its effective
 # potential 4kT/e tanh(e psi/4kT) is 46 mV at 50 mV and tends to 4kT/e = 103 mV above it.
 # LSA holds for kappa d >~ 1 (at 1 M, d >~ 0.3 nm).  No value of the paper is changed.
-# Not used, and why: the other reading in ../shared/PHYSICS.md, psi as a zeta potential of
+# Not used, and why: the other reading in docs/physics-notes.md, psi as a zeta potential of
 # tens of mV falling with ionic strength, needs measured kaolinite zeta potentials against
 # NaCl concentration; no source whose numbers we could read and cite with confidence was
 # found (electrophoresis studies exist, e.g. Alkan, Demirbas & Dogan 2005, Microporous

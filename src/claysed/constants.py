@@ -1,7 +1,7 @@
 """Physical constants and default material parameters, all in SI units.
 
 Fundamental constants are the exact SI-2019 / CODATA 2018 values.  Material defaults are
-the values `../shared/PHYSICS.md` and docs/physics.md use; each carries its source.
+the values `docs/physics-notes.md` and docs/physics.md use; each carries its source.
 """
 
 # --- fundamental constants (exact in SI since 2019) ---------------------------------

@@ -12,7 +12,7 @@ Definitions (docs/analysis.md gives the derivations):
   ``R_g² = Σ a_i (|p_i - c_a|² + r_i²/2) / Σ a_i``, ``a_i = π r_i²``, ``c_a`` the
   area-weighted centroid (a lone disc has ``R_g = r/√2``).
 * **solid fraction** φ under three definitions:
-  ``area2d``   φ = Σ π r_i² / (π R²)   (default; PHYSICS.md §4)
+  ``area2d``   φ = Σ π r_i² / (π R²)   (default; docs/physics-notes.md §4)
   ``sphere3d`` φ = Σ (4/3)π r_i³ / ((4/3)π R³)
   ``gyration`` φ = Σ π r_i² / (π R_eq²) with ``R_eq = √2 R_g`` (the uniform disc with the
   same radius of gyration).

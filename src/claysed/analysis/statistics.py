@@ -54,7 +54,7 @@ def binned_density(aggregates: pd.DataFrame, by: list[str] | tuple[str, ...] = (
 def fit_fractal(size, density, water_density: float) -> dict[str, float]:
     """Least-squares power law ``ρ − ρ_w = a L^(D_f − 3)`` in log–log coordinates.
 
-    Floc-density relation of Tambo & Watanabe (1979) and Kranenburg (1994) (PHYSICS.md §4).
+    Floc-density relation of Tambo & Watanabe (1979) and Kranenburg (1994) (docs/physics-notes.md §4).
     Needs at least three aggregates of at least two distinct sizes, all with ρ > ρ_w;
     otherwise returns NaNs.  Returns ``{"fractal_dimension", "prefactor", "num_points"}``
     with ``prefactor`` in kg/m³ per m^(D_f − 3).
