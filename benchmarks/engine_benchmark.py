@@ -44,7 +44,7 @@ def paper_runs() -> None:
               f"{c['primary_bonds']:>8d}/{c['secondary_bonds']:<8d} {clusters:>9d}")
 
 
-def throughput(n: int, steps: int, threads: int = 1) -> tuple[float, float]:
+def _fixed_run(n: int, steps: int, threads: int) -> tuple[float, int]:
     dt = 1e-10
     raw = {"physics": {"ionic_strength": 0.1},
            "particles": {"num_particles": n},
@@ -53,8 +53,16 @@ def throughput(n: int, steps: int, threads: int = 1) -> tuple[float, float]:
     cfg = load_config(raw)
     start = time.perf_counter()
     traj = simulate(cfg, progress=False, threads=threads)
-    wall = time.perf_counter() - start
-    return wall / traj.counters["steps"], n * traj.counters["steps"] / wall
+    return time.perf_counter() - start, traj.counters["steps"]
+
+
+def throughput(n: int, steps: int, threads: int = 1) -> tuple[float, float]:
+    """(s/step, particle-steps/s) of the stepping alone: the wall time of a run of ``steps``
+    steps minus that of a 1-step run (initial state, first neighbour list, output arrays)."""
+    wall, done = _fixed_run(n, steps, threads)
+    base, one = _fixed_run(n, 1, threads)
+    per_step = (wall - base) / (done - one)
+    return per_step, n / per_step
 
 
 def fixed_step() -> None:
@@ -62,7 +70,8 @@ def fixed_step() -> None:
     throughput(3000, 2, 2)
     print(f"\n== fixed-step throughput (explicit Euler, dt = 1e-10 s, no bonding), "
           f"{numba.get_num_threads()} Numba threads ({numba.threading_layer()}); best of 3 ==")
-    print("threads: row chunks of the pair-force loop and of the Euler pass; the trajectory is bit-identical "
+    print("stepping alone (a 1-step run's wall time subtracted); threads: row chunks of the pair-force loop and "
+          "of the Euler pass; the trajectory is bit-identical "
           f"for any count; simulate() runs serially below {PARALLEL_MIN_PARTICLES} particles")
     print(f"{'N':>8} {'threads':>7} {'s/step':>10} {'particle-steps/s':>17} {'speed-up':>8}")
     # enough steps that setup (initial state, first neighbour list), included, is a few %
