@@ -24,6 +24,26 @@ from claysed.quantities import display_factor, label
 RATIO_LABEL = "net force / buoyant weight [1]"
 BARRIER_LABEL = "log10(barrier height / buoyant weight)"
 COMPONENT_ORDER = ["double_layer", "van_der_waals", "born", "net"]
+# legend names: the component and the law it is computed with (forcecurves.figure4_table:
+# the components with the HHF double layer and the exact Hamaker law; the other
+# double-layer laws as their net force only)
+COMPONENT_NAMES = {
+    "double_layer": "double layer (HHF, constant potential)",
+    "van_der_waals": "van der Waals (Hamaker)",
+    "born": "Born wall",
+    "net": "net (HHF)",
+}
+NET_NAMES = {
+    "paper_eq1": "net, printed Eq. 1 (constant charge)",
+    "lsa": "net, LSA (linear superposition)",
+    "hhf": "net (HHF)",
+}
+DOUBLE_LAYER_NAMES = {
+    "hhf": "HHF constant potential",
+    "paper_eq1": "printed Eq. 1, constant charge",
+    "lsa": "LSA",
+    "none": "no double layer",
+}
 
 
 def _describe(shape, case, model="hhf", born_gap=6e-10):
@@ -53,17 +73,23 @@ def paper_figure(table, shape):
     """
     style.apply()
     cases = list(dict.fromkeys(table["case"]))
-    fig, axes = plt.subplots(1, len(cases), figsize=(6.5 * len(cases), 5.0), squeeze=False)
+    fig, axes = plt.subplots(1, len(cases), figsize=(6.5 * len(cases), 5.4), squeeze=False,
+                             layout="constrained")
     for ax, case in zip(axes[0], cases):
         block = table[table["case"] == case].copy()
         block["gap_display"] = block["gap"] * display_factor("gap")
         block["force_display"] = block["force"] * display_factor("force")
-        main = block[block["double_layer_model"] == "hhf"]
-        sns.lineplot(data=main, x="gap_display", y="force_display", hue="component",
-                     hue_order=COMPONENT_ORDER, ax=ax, linewidth=1.6)
-        others = block[(block["component"] == "net") & (block["double_layer_model"] != "hhf")]
-        sns.lineplot(data=others, x="gap_display", y="force_display", style="double_layer_model",
-                     color="0.4", ax=ax, linewidth=1.0, dashes=[(4, 2), (1, 1.5)])
+        main = block[block["double_layer_model"] == "hhf"].copy()
+        main["name"] = main["component"].map(COMPONENT_NAMES)
+        sns.lineplot(data=main, x="gap_display", y="force_display", hue="name",
+                     hue_order=[COMPONENT_NAMES[c] for c in COMPONENT_ORDER], ax=ax,
+                     linewidth=1.6, legend=ax is axes[0, 0])
+        others = block[(block["component"] == "net")
+                       & (block["double_layer_model"] != "hhf")].copy()
+        others["name"] = others["double_layer_model"].map(NET_NAMES)
+        sns.lineplot(data=others, x="gap_display", y="force_display", style="name",
+                     color="0.4", ax=ax, linewidth=1.0, dashes=[(4, 2), (1, 1.5)],
+                     legend=ax is axes[0, 0])
         ax.axhline(0.0, color="k", linewidth=0.6)
         ax.axvspan(0, 6, color="0.9", zorder=0)
         ax.axvspan(6, 10, color="#fde0dd", zorder=0, alpha=0.6)
@@ -81,7 +107,11 @@ def paper_figure(table, shape):
             f"HHF net: {_describe(shape, case)}",
             fontsize=8.5,
         )
-        ax.legend(fontsize=7, title=None, loc="upper right")
+    # one legend for every panel, below them: it covers no curve
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    axes[0, 0].get_legend().remove()
+    fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 6),
+               fontsize=8, frameon=False)
     paper = table[(table["case"] == cases[0]) & (table["double_layer_model"] == "hhf")
                   & (table["component"] == "net")]
     window = paper[(paper["gap"] >= 6e-10) & (paper["gap"] <= 10e-10)]
@@ -94,7 +124,6 @@ def paper_figure(table, shape):
         "Grey: the Born wall (< 6 Å).",
         fontsize=9.5,
     )
-    fig.tight_layout()
     return fig
 
 
@@ -115,19 +144,25 @@ def study_figure(curves):
     )
     for ax in grid.axes.flat:
         ax.set_xscale("log")
-        ax.set_yscale("symlog", linthresh=1.0)
+        # linscale 2: the linear part (-1..1) is two decades tall, room for its tick labels
+        ax.set_yscale("symlog", linthresh=1.0, linscale=2.0)
         ax.axhline(1.0, color="crimson", linewidth=0.8, linestyle="--")
         ax.axhline(-1.0, color="crimson", linewidth=0.8, linestyle=":")
         ax.axhline(0.0, color="k", linewidth=0.5)
-        ticks = [-1e8, -1e4, -1.0, 0.0, 1.0, 1e4, 1e8]
+        ticks = [-1e8, -1e4, -1.0, 1.0, 1e4, 1e8]  # 0 is the thin black line
         ax.set_yticks(ticks)
-        ax.set_yticklabels(["-1e8", "-1e4", "-1", "0", "1", "1e4", "1e8"])
+        ax.set_yticklabels(["-1e8", "-1e4", "-1", "1", "1e4", "1e8"])
+        ax.yaxis.set_minor_locator(plt.NullLocator())
     grid.set_titles(template="D = {row_name} µm, I = {col_name} mol/L")
     grid.set_axis_labels(label("gap"), RATIO_LABEL)
+    laws = ", ".join(DOUBLE_LAYER_NAMES.get(m, m) for m in data["double_layer_model"].unique())
+    hamaker = ", ".join(f"{a:.2g}" for a in data["hamaker_constant"].unique())
     grid.figure.suptitle(
-        "Study grid (HHF constant potential, A = 3.1e-20 J): where the curve rises above the "
-        "dashed line (= 1) the weight of one particle cannot push the pair through",
-        fontsize=9, y=1.02,
+        f"Study grid ({laws}, A = {hamaker} J). Dashed red (+1): repulsion equal to the "
+        "buoyant weight of one particle; above it the weight cannot push the pair through.\n"
+        "Dotted red (−1): attraction equal to that weight; below it the weight cannot pull "
+        "a pair apart. Thin black: 0.",
+        fontsize=9, y=1.04,
     )
     return grid.figure
 

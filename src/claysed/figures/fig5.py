@@ -4,28 +4,68 @@ Rows are the trajectories (ordered by ionic strength), columns the requested tim
 nearest stored frame is shown and its time printed).  Discs are drawn to scale in data
 units with equal aspect; members of an aggregate (found by the gap rule of
 :mod:`claysed.analysis.clusters`, not by the engine's labels) share a colour, particles in
-no aggregate are grey.  Discs cut by a periodic side are drawn on both sides.
+no aggregate are grey.  Colours come from a qualitative palette and are chosen so that
+neighbouring aggregates differ (:func:`aggregate_colours`).  Each panel's title gives the
+ionic strength, the time and the number of aggregates ("no aggregates" when there are
+none), so no text is drawn over the particles.  Discs cut by a periodic side are drawn on
+both sides.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import seaborn as sns
 from matplotlib.collections import EllipseCollection
 
 from claysed import quantities
-from claysed.analysis.clusters import DEFAULT_GAP_THRESHOLD, find_aggregates
+from claysed.analysis.clusters import DEFAULT_GAP_THRESHOLD, bonded_pairs, find_aggregates
 from claysed.figures import style
 
 FREE_COLOUR = (0.78, 0.78, 0.78)
+# palette step between consecutive aggregate labels: coprime with the palette size, so
+# aggregates numbered one after the other start from different colours
+_STEP = 4
+
+
+def aggregate_colours(x, y, r, labels, aggregate_labels, box_width, periodic,
+                      palette=style.QUALITATIVE):
+    """Palette index of each aggregate, different from that of every neighbouring one.
+
+    Two aggregates neighbour each other when a member of one lies within two mean particle
+    diameters (surface gap) of a member of the other.  Aggregates are coloured in label
+    order, greedily: each takes the first colour, in the palette rotated by ``_STEP`` times
+    its label, that no coloured neighbour has (if all have one, the least used among the
+    neighbours).  Deterministic: the same frame always gets the same colours.
+
+    Returns
+    -------
+    dict
+        aggregate label -> index into ``palette``.
+    """
+    n = len(palette)
+    wanted = set(int(a) for a in aggregate_labels)
+    reach = 4.0 * float(np.mean(r))
+    pairs = bonded_pairs(x, y, r, box_width, periodic, reach)
+    neighbours = {a: set() for a in wanted}
+    for i, j in pairs:
+        a, b = int(labels[i]), int(labels[j])
+        if a != b and a in wanted and b in wanted:
+            neighbours[a].add(b)
+            neighbours[b].add(a)
+    colour = {}
+    for a in sorted(wanted):
+        taken = [colour[b] for b in neighbours[a] if b in colour]
+        order = [(a * _STEP + k) % n for k in range(n)]
+        free = [c for c in order if c not in taken]
+        colour[a] = free[0] if free else min(order, key=taken.count)
+    return colour
 
 
 def _draw_frame(ax, x, y, r, box_width, box_height, periodic, gap_threshold, min_particles):
     labels = find_aggregates(x, y, r, box_width, periodic, gap_threshold)
     counts = np.bincount(labels)
     big = np.flatnonzero(counts >= min_particles)
-    palette = sns.color_palette("husl", max(len(big), 1))
-    colour_of = {lab: palette[k % len(palette)] for k, lab in enumerate(big)}
+    index = aggregate_colours(x, y, r, labels, big, box_width, periodic)
+    colour_of = {lab: style.QUALITATIVE[k] for lab, k in index.items()}
     colours = np.array([colour_of.get(lab, FREE_COLOUR) for lab in labels])
     f = quantities.display_factor("x")
     xs, ys, rs, cs = [x], [y], [r], [colours]
@@ -44,8 +84,6 @@ def _draw_frame(ax, x, y, r, box_width, box_height, periodic, gap_threshold, min
     ax.set_xlim(0, box_width * f)
     ax.set_ylim(0, box_height * f)
     ax.set_aspect("equal")
-    if len(big) == 0:
-        ax.text(0.5, 0.98, "no aggregates", transform=ax.transAxes, ha="center", va="top")
     return len(big)
 
 
@@ -74,7 +112,9 @@ def figure5(trajectories, times, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
     times = list(times)
     nrow, ncol = len(trajectories), len(times)
     aspect = max(float(d.attrs["box_height"]) / float(d.attrs["box_width"]) for d in trajectories)
+    # "compressed": constrained layout that closes the gaps left by equal-aspect panels
     fig, axes = plt.subplots(nrow, ncol, squeeze=False, sharex=True, sharey=True,
+                             layout="compressed",
                              figsize=(panel_width * ncol, panel_width * aspect * nrow + 0.6))
     first = [(d["x"].isel(time=0).to_numpy(), d["y"].isel(time=0).to_numpy()) for d in trajectories]
     same_start = all(a[0].shape == first[0][0].shape and np.allclose(a[0], first[0][0])
@@ -85,12 +125,14 @@ def figure5(trajectories, times, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
         for j, t in enumerate(times):
             k = int(np.argmin(np.abs(tvals - t)))
             ax = axes[i, j]
-            _draw_frame(ax, ds["x"].isel(time=k).to_numpy(), ds["y"].isel(time=k).to_numpy(), r,
-                        float(ds.attrs["box_width"]), float(ds.attrs["box_height"]),
-                        bool(int(ds.attrs["periodic_x"])), gap_threshold, min_particles)
+            count = _draw_frame(ax, ds["x"].isel(time=k).to_numpy(),
+                                ds["y"].isel(time=k).to_numpy(), r,
+                                float(ds.attrs["box_width"]), float(ds.attrs["box_height"]),
+                                bool(int(ds.attrs["periodic_x"])), gap_threshold, min_particles)
             ionic = float(ds.attrs.get("ionic_strength", np.nan))
+            found = {0: "no aggregates", 1: "1 aggregate"}.get(count, f"{count} aggregates")
             ax.set_title(f"I = {ionic:g} {quantities.QUANTITIES['ionic_strength'][2]}, "
-                         f"t = {tvals[k]:.3g} s", fontsize="small")
+                         f"t = {tvals[k]:.3g} s\n{found}", fontsize="small")
     fig.supxlabel(quantities.label("x"), fontsize="small")
     fig.supylabel(quantities.label("y"), fontsize="small")
     if not same_start:

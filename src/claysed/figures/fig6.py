@@ -5,8 +5,8 @@ deviation (bins of :data:`claysed.analysis.statistics.BIN_EDGES`, 8 per decade),
 fitted fractal power law ``ρ − ρ_w = a L^(D_f − 3)`` (least squares in log–log,
 :func:`claysed.analysis.statistics.fit_fractal`) with ``D_f`` in the legend.  Digitised
 sourced curves for the same condition, if any, are drawn as black-edged markers.
-Conditions without aggregates are named in the panel ("no aggregates"); nothing is
-drawn for them.  The default is the last frame of each run (the paper's 7 s state).
+Conditions without aggregates are named in the panel's title ("no aggregates: ..."), so the
+note never covers a point; nothing is drawn for them.  The default is the last frame of each run (the paper's 7 s state).
 """
 
 from __future__ import annotations
@@ -28,6 +28,22 @@ def condition_text(name: str, value: float) -> str:
     symbol = {"ionic_strength": "I", "surface_potential": "ψ"}.get(name, name)
     unit = quantities.QUANTITIES[name][2]
     return f"{symbol} = {value * quantities.display_factor(name):g} {unit}"
+
+
+def no_aggregates_text(name: str, values) -> str:
+    """"no aggregates: I = 0.001, 0.01 mol/L" for the condition values (SI) of ``name``."""
+    symbol = {"ionic_strength": "I", "surface_potential": "ψ"}.get(name, name)
+    factor = quantities.display_factor(name)
+    return "no aggregates: " + style.values_text(symbol, [v * factor for v in values],
+                                                 quantities.QUANTITIES[name][2])
+
+
+def panel_title(head: str | None, note: str | None, width_inches: float) -> str:
+    """A panel title: ``head`` (the facet), then ``note`` wrapped to the panel width."""
+    lines = [] if head is None else [head]
+    if note:
+        lines.append(style.wrap(note, width_inches))
+    return "\n".join(lines)
 
 
 def _conditions(aggregates, timeseries, column):
@@ -62,8 +78,8 @@ def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFr
     facets = _conditions(aggregates, timeseries, other) or [np.nan]
     values = _conditions(aggregates, timeseries, by)
     palette = dict(zip(values, sns.color_palette("viridis", max(len(values), 1))))
-    fig, axes = plt.subplots(1, len(facets), squeeze=False, sharey=True,
-                             figsize=(panel_width * len(facets), 3.6))
+    fig, axes = plt.subplots(1, len(facets), squeeze=False, sharey=True, layout="constrained",
+                             figsize=(panel_width * len(facets), 3.9))
     fs, fd = quantities.display_factor("aggregate_size"), quantities.display_factor("aggregate_density")
     for ax, facet in zip(axes[0], facets):
         sub = data if pd.isna(facet) or other not in data else data[np.isclose(data[other], facet)]
@@ -73,7 +89,7 @@ def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFr
             colour = palette[value]
             name = condition_text(by, value)
             if group.empty:
-                missing.append(name)
+                missing.append(value)
                 continue
             ax.scatter(group["aggregate_size"] * fs, group["aggregate_density"] * fd, s=10,
                        alpha=0.35, color=colour, linewidths=0)
@@ -102,19 +118,18 @@ def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFr
                                facecolor=palette[value] if kind != "projection" else "none",
                                edgecolor="k", zorder=5,
                                label=f"{condition_text(by, value)}: {p['file'].iloc[0]} ({kind})")
-        if missing:
-            ax.text(0.98, 0.02, "no aggregates: " + "; ".join(missing), transform=ax.transAxes,
-                    fontsize="small", va="bottom", ha="right")
         if sub.empty:
             ax.text(0.5, 0.5, "no aggregates", transform=ax.transAxes, ha="center", va="center")
-        if not pd.isna(facet):
-            ax.set_title(condition_text(other, facet), fontsize="small")
+        # above the axes, not in them: the note never covers a point, for any number of panels
+        ax.set_title(panel_title(None if pd.isna(facet) else condition_text(other, facet),
+                                 no_aggregates_text(by, missing) if missing else None,
+                                 panel_width * 0.85), fontsize="small")
         ax.set_xlabel(quantities.label("aggregate_size"))
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize="x-small", frameon=False, loc="upper left")
-    axes[0, 0].set_ylabel(quantities.label("aggregate_density"))
-    fig.text(0.99, -0.04, "dashed: fitted ρ − ρ_w ∝ L^(D_f − 3); bars: binned mean ± 1 s.d.",
-             ha="right", va="bottom", fontsize="x-small")
+            # density falls with size, so the upper right is where points are fewest
+            ax.legend(fontsize="x-small", frameon=False, loc="upper right")
+    axes[0, 0].set_ylabel(style.label_lines(quantities.label("aggregate_density")))
+    style.footnote(fig, "dashed: fitted ρ − ρ_w ∝ L^(D_f − 3); bars: binned mean ± 1 s.d.")
     return fig
 
 

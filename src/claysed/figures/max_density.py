@@ -1,10 +1,12 @@
 """Maximum aggregate density against ionic strength and against surface potential.
 
-Ours: the densest aggregate of each run's last frame (small points, one per seed) and of
-the condition pooled over seeds (larger markers joined by a line), coloured by the other
-condition.  Sourced: the paper's text claims (``max_aggregate_density``; the paper's own
-DEM values, not measurements) and the largest density of each digitised curve, drawn as
-black stars beside ours.  Conditions whose runs have no aggregate are named in the panel.
+Ours: the densest aggregate of each run's last frame (small filled dots, one per seed) and
+the maximum over seeds of each condition (open rings joined by a line; the dot of the seed
+that gives it shows through the ring), coloured by the other condition.  Sourced: the
+paper's text claims (``max_aggregate_density``; the paper's own DEM values, not
+measurements) as black stars and the largest density of each digitised curve as grey
+plus signs.  Conditions whose runs have no aggregate are named in the panel's title, above
+the axes, so the note never covers a point.
 """
 
 from __future__ import annotations
@@ -17,7 +19,8 @@ from claysed import quantities
 from claysed.analysis.aggregates import final_frame
 from claysed.analysis.statistics import valid_aggregates
 from claysed.figures import style
-from claysed.figures.fig6 import CONDITIONS, _conditions, condition_text
+from claysed.figures.fig6 import (CONDITIONS, _conditions, condition_text, no_aggregates_text,
+                                  panel_title)
 
 
 def max_density_table(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None):
@@ -39,7 +42,9 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
 
     style.apply()
     per_run = max_density_table(aggregates, timeseries)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
+    panel_width = 4.5
+    fig, axes = plt.subplots(1, 2, figsize=(2 * panel_width, 3.9), sharey=True,
+                             layout="constrained")
     fd = quantities.display_factor("aggregate_density")
     for ax, by in zip(axes, CONDITIONS):
         other = [c for c in CONDITIONS if c != by][0]
@@ -52,16 +57,18 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
             if have.empty:
                 continue
             colour = palette[o]
-            ax.scatter(have[by] * fx, have["max_aggregate_density"] * fd, s=10, alpha=0.5,
-                       color=colour, linewidths=0)
+            where = f", {condition_text(other, o)}" if not pd.isna(o) else ""
             pooled = have.groupby(by)["max_aggregate_density"].max().reset_index()
-            ax.plot(pooled[by] * fx, pooled["max_aggregate_density"] * fd, marker="o",
-                    color=colour, label=f"ours, {condition_text(other, o)}" if not pd.isna(o) else "ours")
+            ax.plot(pooled[by] * fx, pooled["max_aggregate_density"] * fd, marker="o", ms=8,
+                    markerfacecolor="none", markeredgewidth=1.3, color=colour, zorder=3,
+                    label=f"ours, maximum over seeds{where}")
+            ax.scatter(have[by] * fx, have["max_aggregate_density"] * fd, s=12, color=colour,
+                       linewidths=0, zorder=4, label=f"ours, each seed{where}")
         empty = per_run.groupby(by)["max_aggregate_density"].apply(lambda s: s.isna().all())
         empty_values = [v for v, e in empty.items() if e]
-        if empty_values:
-            ax.text(0.98, 0.02, "no aggregates: " + "; ".join(condition_text(by, v) for v in empty_values),
-                    transform=ax.transAxes, fontsize="x-small", va="bottom", ha="right")
+        # above the axes, not in them: the note never covers a point or a star
+        ax.set_title(panel_title(None, no_aggregates_text(by, empty_values) if empty_values
+                                 else None, panel_width * 0.85), fontsize="small")
         if per_run["max_aggregate_density"].isna().all():
             ax.text(0.5, 0.5, "no aggregates", transform=ax.transAxes, ha="center", va="center")
         if experimental is not None:
@@ -81,6 +88,6 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
             ax.set_xscale("log")
         ax.set_xlabel(quantities.label(by))
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize="x-small", frameon=False)
-    axes[0].set_ylabel("maximum " + quantities.label("aggregate_density"))
+            ax.legend(fontsize="x-small", frameon=False, loc="best")  # few points: cheap
+    axes[0].set_ylabel(style.label_lines("maximum " + quantities.label("aggregate_density")))
     return fig
