@@ -216,12 +216,12 @@ def test_max_density_shows_every_seed_and_the_maximum(tables):
     table = max_density_table(agg, ts).dropna()
     dots = np.vstack([c.get_offsets() for c in ax.collections])
     assert sorted(dots[:, 1]) == pytest.approx(sorted(table["max_aggregate_density"] / 1000))
-    (ring,) = [line for line in ax.lines if line.get_marker() == "o"]
+    (ring,) = [line for line in ax.lines if line.get_marker() == "o" and len(line.get_xdata())]
     assert ring.get_markerfacecolor() == "none"  # hollow: the seed dot inside stays visible
     best = table.groupby("ionic_strength")["max_aggregate_density"].max()
     assert ring.get_ydata() == pytest.approx(best.to_numpy() / 1000)
     labels = ax.get_legend_handles_labels()[1]
-    assert any("maximum over seeds" in s for s in labels) and any("each seed" in s for s in labels)
+    assert "ring: maximum over seeds" in labels and "dot: one seed" in labels
 
 
 def test_figure5_has_no_empty_band(tables):

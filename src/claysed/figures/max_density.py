@@ -23,6 +23,11 @@ from claysed.figures.fig6 import (CONDITIONS, _conditions, condition_text, no_ag
                                   panel_title)
 
 
+# the maximum over seeds: an open ring (the seed dot inside it stays visible), joined by a line
+RING = dict(marker="o", ms=8, markerfacecolor="none", markeredgewidth=1.3)
+DOT = dict(s=12, linewidths=0)  # one seed
+
+
 def max_density_table(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None):
     """Per run: the maximum aggregate density of its last frame (NaN without aggregates)."""
     data = valid_aggregates(final_frame(aggregates, timeseries))
@@ -57,13 +62,15 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
             if have.empty:
                 continue
             colour = palette[o]
-            where = f", {condition_text(other, o)}" if not pd.isna(o) else ""
             pooled = have.groupby(by)["max_aggregate_density"].max().reset_index()
-            ax.plot(pooled[by] * fx, pooled["max_aggregate_density"] * fd, marker="o", ms=8,
-                    markerfacecolor="none", markeredgewidth=1.3, color=colour, zorder=3,
-                    label=f"ours, maximum over seeds{where}")
-            ax.scatter(have[by] * fx, have["max_aggregate_density"] * fd, s=12, color=colour,
-                       linewidths=0, zorder=4, label=f"ours, each seed{where}")
+            ax.plot(pooled[by] * fx, pooled["max_aggregate_density"] * fd, color=colour,
+                    zorder=3, label=f"ours, {condition_text(other, o)}" if not pd.isna(o) else "ours",
+                    **RING)
+            ax.scatter(have[by] * fx, have["max_aggregate_density"] * fd, color=colour, zorder=4,
+                       **DOT)
+        if not per_run.dropna(subset=["max_aggregate_density"]).empty:  # what the marks mean
+            ax.plot([], [], color="0.35", label="ring: maximum over seeds", **RING)
+            ax.scatter([], [], color="0.35", label="dot: one seed", **DOT)
         empty = per_run.groupby(by)["max_aggregate_density"].apply(lambda s: s.isna().all())
         empty_values = [v for v, e in empty.items() if e]
         # above the axes, not in them: the note never covers a point or a star
