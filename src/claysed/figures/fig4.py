@@ -157,13 +157,15 @@ def study_figure(curves):
     grid.set_axis_labels(label("gap"), RATIO_LABEL)
     laws = ", ".join(DOUBLE_LAYER_NAMES.get(m, m) for m in data["double_layer_model"].unique())
     hamaker = ", ".join(f"{a:.2g}" for a in data["hamaker_constant"].unique())
-    grid.figure.suptitle(
+    sentences = [
         f"Study grid ({laws}, A = {hamaker} J). Dashed red (+1): repulsion equal to the "
-        "buoyant weight of one particle; above it the weight cannot push the pair through.\n"
+        "buoyant weight of one particle; above it the weight cannot push the pair through.",
         "Dotted red (−1): attraction equal to that weight; below it the weight cannot pull "
         "a pair apart. Thin black: 0.",
-        fontsize=9, y=1.04,
-    )
+    ]
+    width = grid.figure.get_figwidth()
+    grid.figure.suptitle("\n".join(style.wrap(t, width, 9) for t in sentences),
+                         fontsize=9, y=1.0, va="bottom")  # grows upwards, over no title
     return grid.figure
 
 
