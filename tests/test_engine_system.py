@@ -107,7 +107,9 @@ def test_checkpoint_resume_is_identical(tmp_path, reference_runs):
     import yaml
 
     raw = {k: dict(v) for k, v in SMALL.items()}
-    raw["numerics"].update({"duration": 2.0, "frame_interval": 0.05, "checkpoint_interval": 1e-9})
+    # long enough that the run is still going when its first checkpoint appears (a run takes
+    # ~0.1 s of wall time per simulated second here)
+    raw["numerics"].update({"duration": 8.0, "frame_interval": 0.05, "checkpoint_interval": 1e-9})
     cfg_path = tmp_path / "run.yaml"
     cfg_path.write_text(yaml.safe_dump(raw))
     out = tmp_path / "traj.nc"
@@ -123,7 +125,7 @@ def test_checkpoint_resume_is_identical(tmp_path, reference_runs):
             time.sleep(0.01)
         if proc.poll() is not None:
             pytest.skip("run finished before a checkpoint could be interrupted")
-        time.sleep(0.2)
+        time.sleep(0.02)  # a checkpoint or two later: the kill lands mid-run
         proc.kill()
         proc.wait()
     finally:
