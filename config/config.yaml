@@ -21,8 +21,7 @@ force_study:
   # Force laws.  double_layer_model: "hhf" (constant potential, what the paper cites),
   # "paper_eq1" (Eq. 1 as printed = constant charge), "lsa" (better above ~50 mV), "none".
   # van_der_waals_model: "hamaker" (exact; Eq. 2 corrected) or "paper_eq2" (misprinted,
-  # comparison only), "none".  Note: no force table reads it yet (claysed.forcecurves uses
-  # "hamaker" throughout), so changing it here changes no output and reruns nothing.
+  # comparison only), "none"; used by the Figure 4 table and the study tables.
   double_layer_model: hhf
   van_der_waals_model: hamaker
 

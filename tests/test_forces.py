@@ -411,3 +411,25 @@ def test_double_layer_is_exactly_zero_beyond_kappa_d_600_and_normal_below():
         contact = forces.double_layer_force(40e-9, 5e-7, 5e-7, 0.05, 0.05, debye, model)
         assert near > 2.3e-308
         np.testing.assert_allclose(near / contact, np.exp(-(599 - 40)), rtol=1e-9)
+
+
+def test_force_study_tables_use_the_van_der_waals_model():
+    from claysed import forcecurves
+
+    gaps = forcecurves.gap_grid(6e-10, 1e-6, 200, "log")
+    args = ([0.1], [0.05], [1e-6], constants.KAOLINITE_HAMAKER, gaps)
+    exact = forcecurves.study_summary(*args)
+    printed = forcecurves.study_summary(*args, van_der_waals_model="paper_eq2")
+    assert exact["van_der_waals_model"].tolist() == ["hamaker"]
+    assert printed["van_der_waals_model"].tolist() == ["paper_eq2"]
+    # the contact force is the net force at the Born gap: the two laws' difference there
+    radius = 5e-7
+    expected = (forces.van_der_waals_force(6e-10, radius, radius, constants.KAOLINITE_HAMAKER, model="paper_eq2")
+                - forces.van_der_waals_force(6e-10, radius, radius, constants.KAOLINITE_HAMAKER))
+    got = printed["contact_force"].iloc[0] - exact["contact_force"].iloc[0]
+    np.testing.assert_allclose(got, expected, rtol=1e-9)
+    table = forcecurves.figure4_table(1e-6, 1e-9, 0.05, constants.KAOLINITE_HAMAKER, gaps[:5],
+                                      van_der_waals_model="paper_eq2")
+    vdw = table[(table["component"] == "van_der_waals") & (table["double_layer_model"] == "hhf")]["force"]
+    np.testing.assert_allclose(vdw, forces.van_der_waals_force(gaps[:5], radius, radius, constants.KAOLINITE_HAMAKER,
+                                                                model="paper_eq2"), rtol=1e-12)

@@ -246,6 +246,8 @@ def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
     ({"force_study.grid.critical_ionic_strength": [0.01, 0.1]},
      {"force_study_tables", "figure4_study"}),
     ({"force_study.born_check.born_stiffness": [50.0]}, {"force_born_check"}),
+    ({"force_study.van_der_waals_model": "paper_eq2"},
+     {"force_figure4_table", "figure4_paper", "force_study_tables", "figure4_study"}),
     ({"force_study.born_gap": 5.0e-10}, set(FORCE_JOBS)),  # read by every force table
 ])
 def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):

@@ -97,6 +97,7 @@ def figure4_table(
     born_gap=forces.BORN_GAP,
     born_stiffness=forces.BORN_STIFFNESS,
     case="paper",
+    van_der_waals_model="hamaker",
 ):
     """Figure 4 of Lu et al. (2008): components and net force against gap, tidy.
 
@@ -108,7 +109,7 @@ def figure4_table(
     for model in double_layer_models:
         wide = force_components(gaps, diameter / 2, diameter / 2, surface_potential,
                                 surface_potential, debye_length, hamaker_constant, model,
-                                born_gap=born_gap, born_stiffness=born_stiffness)
+                                van_der_waals_model, born_gap=born_gap, born_stiffness=born_stiffness)
         long = wide.melt(id_vars="gap", var_name="component", value_name="force")
         long["component"] = long["component"].str.removesuffix("_force")
         long.insert(0, "double_layer_model", model)
@@ -119,6 +120,7 @@ def figure4_table(
     table["debye_length"] = debye_length
     table["surface_potential"] = surface_potential
     table["hamaker_constant"] = hamaker_constant
+    table["van_der_waals_model"] = van_der_waals_model
     return table
 
 
@@ -144,13 +146,14 @@ def figure4_shape(table, born_gap=forces.BORN_GAP):
     return pd.concat(rows, ignore_index=True)
 
 
-def _net(gap, diameter, potential, debye_length, hamaker, model, born_gap, born_stiffness):
+def _net(gap, diameter, potential, debye_length, hamaker, model, born_gap, born_stiffness,
+         van_der_waals_model="hamaker"):
     return forces.net_force(gap, diameter / 2, diameter / 2, potential, potential, debye_length,
-                            hamaker, model, "hamaker", born_gap, born_stiffness)
+                            hamaker, model, van_der_waals_model, born_gap, born_stiffness)
 
 
 def barrier(diameter, potential, debye_length, hamaker_constant, gaps,
-            double_layer_model="hhf", born_gap=forces.BORN_GAP):
+            double_layer_model="hhf", born_gap=forces.BORN_GAP, van_der_waals_model="hamaker"):
     """Height (N) and gap (m) of the maximum net DLVO force at gaps >= ``born_gap``.
 
     Evaluated on ``gaps`` (restricted to >= born_gap), then refined by a bounded scalar
@@ -159,12 +162,12 @@ def barrier(diameter, potential, debye_length, hamaker_constant, gaps,
     gaps = np.asarray(gaps, dtype=float)
     gaps = np.unique(np.r_[born_gap, gaps[gaps >= born_gap]])
     values = _net(gaps, diameter, potential, debye_length, hamaker_constant, double_layer_model,
-                  born_gap, 0.0)
+                  born_gap, 0.0, van_der_waals_model)
     i = int(np.argmax(values))
     if 0 < i < gaps.size - 1:
         result = optimize.minimize_scalar(
             lambda g: -_net(g, diameter, potential, debye_length, hamaker_constant,
-                            double_layer_model, born_gap, 0.0),
+                            double_layer_model, born_gap, 0.0, van_der_waals_model),
             bounds=(gaps[i - 1], gaps[i + 1]), method="bounded",
             options={"xatol": 1e-4 * gaps[i]})
         if -result.fun > values[i]:
@@ -174,7 +177,7 @@ def barrier(diameter, potential, debye_length, hamaker_constant, gaps,
 
 def study_curves(ionic_strengths, surface_potentials, diameters, hamaker_constant, gaps,
                  double_layer_model="hhf", born_gap=forces.BORN_GAP,
-                 born_stiffness=forces.BORN_STIFFNESS):
+                 born_stiffness=forces.BORN_STIFFNESS, van_der_waals_model="hamaker"):
     """Net force against gap on the grid ionic strength x surface potential x diameter, tidy.
 
     Equal pairs (both spheres of ``diameter``, both at ``surface_potential``), 1:1 salt at
@@ -187,7 +190,7 @@ def study_curves(ionic_strengths, surface_potentials, diameters, hamaker_constan
         for potential in surface_potentials:
             for diameter in diameters:
                 net = _net(gaps, diameter, potential, lam, hamaker_constant, double_layer_model,
-                           born_gap, born_stiffness)
+                           born_gap, born_stiffness, van_der_waals_model)
                 weight = forces.buoyant_weight(diameter)
                 blocks.append(pd.DataFrame({
                     "ionic_strength": strength, "debye_length": lam,
@@ -197,11 +200,12 @@ def study_curves(ionic_strengths, surface_potentials, diameters, hamaker_constan
                 }))
     table = pd.concat(blocks, ignore_index=True)
     table.insert(0, "double_layer_model", double_layer_model)
+    table.insert(1, "van_der_waals_model", van_der_waals_model)
     return table
 
 
 def study_summary(ionic_strengths, surface_potentials, diameters, hamaker_constant, gaps,
-                  double_layer_model="hhf", born_gap=forces.BORN_GAP):
+                  double_layer_model="hhf", born_gap=forces.BORN_GAP, van_der_waals_model="hamaker"):
     """One row per grid point: barrier height and gap, and the barrier over the weight."""
     rows = []
     for strength in ionic_strengths:
@@ -209,12 +213,13 @@ def study_summary(ionic_strengths, surface_potentials, diameters, hamaker_consta
         for potential in surface_potentials:
             for diameter in diameters:
                 height, where = barrier(diameter, potential, lam, hamaker_constant, gaps,
-                                        double_layer_model, born_gap)
+                                        double_layer_model, born_gap, van_der_waals_model)
                 weight = forces.buoyant_weight(diameter)
                 contact = float(_net(born_gap, diameter, potential, lam, hamaker_constant,
-                                     double_layer_model, born_gap, 0.0))
+                                     double_layer_model, born_gap, 0.0, van_der_waals_model))
                 rows.append({
                     "double_layer_model": double_layer_model,
+                    "van_der_waals_model": van_der_waals_model,
                     "ionic_strength": strength, "debye_length": lam,
                     "surface_potential": potential, "diameter": diameter,
                     "hamaker_constant": hamaker_constant,
@@ -229,7 +234,7 @@ def study_summary(ionic_strengths, surface_potentials, diameters, hamaker_consta
 
 def critical_potential(ionic_strength, diameter, hamaker_constant, gaps,
                        double_layer_model="hhf", born_gap=forces.BORN_GAP,
-                       bracket=(1e-4, 1.0)):
+                       bracket=(1e-4, 1.0), van_der_waals_model="hamaker"):
     """Surface potential (V) at which the barrier height equals the buoyant weight.
 
     Below it the weight of one particle pushes an equal pair over the barrier.  Found by
@@ -241,7 +246,7 @@ def critical_potential(ionic_strength, diameter, hamaker_constant, gaps,
 
     def excess(potential):
         return barrier(diameter, potential, lam, hamaker_constant, gaps, double_layer_model,
-                       born_gap)[0] - weight
+                       born_gap, van_der_waals_model)[0] - weight
 
     low, high = bracket
     if np.sign(excess(low)) == np.sign(excess(high)):
@@ -250,13 +255,13 @@ def critical_potential(ionic_strength, diameter, hamaker_constant, gaps,
 
 
 def critical_potentials(ionic_strengths, diameters, hamaker_constant, gaps,
-                        double_layer_model="hhf", born_gap=forces.BORN_GAP):
+                        double_layer_model="hhf", born_gap=forces.BORN_GAP, van_der_waals_model="hamaker"):
     """Table of :func:`critical_potential` over ionic strength x diameter."""
     rows = [
-        {"double_layer_model": double_layer_model, "ionic_strength": s, "diameter": d,
-         "hamaker_constant": hamaker_constant,
-         "surface_potential": critical_potential(s, d, hamaker_constant, gaps,
-                                                 double_layer_model, born_gap)}
+        {"double_layer_model": double_layer_model, "van_der_waals_model": van_der_waals_model,
+         "ionic_strength": s, "diameter": d, "hamaker_constant": hamaker_constant,
+         "surface_potential": critical_potential(s, d, hamaker_constant, gaps, double_layer_model,
+                                                 born_gap, van_der_waals_model=van_der_waals_model)}
         for s in ionic_strengths for d in diameters
     ]
     return pd.DataFrame(rows)

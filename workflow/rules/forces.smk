@@ -2,7 +2,10 @@
 # <RESULTS>/figures/figure4*.png (RESULTS: common.smk).  Each rule gets only the keys of
 # force_study its script reads (parts of the sorted plain FORCE_STUDY of common.smk), so
 # that changing one key reruns only the jobs that depend on it.
-FORCE_FIGURE4 = {k: FORCE_STUDY[k] for k in ("figure4", "born_gap", "born_stiffness")}
+FORCE_FIGURE4 = {
+    k: FORCE_STUDY[k]
+    for k in ("figure4", "born_gap", "born_stiffness", "van_der_waals_model")
+}
 FORCE_GRID = {
     k: FORCE_STUDY[k]
     for k in (
@@ -11,6 +14,7 @@ FORCE_GRID = {
         "gap_max",
         "num_gaps",
         "double_layer_model",
+        "van_der_waals_model",
         "born_gap",
         "born_stiffness",
     )

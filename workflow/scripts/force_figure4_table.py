@@ -11,7 +11,8 @@ study = snakemake.params.study
 fig4 = study["figure4"]
 gaps = forcecurves.gap_grid(fig4["gap_min"], fig4["gap_max"], fig4["num_gaps"], "linear")
 common = dict(diameter=fig4["diameter"], hamaker_constant=fig4["hamaker_constant"], gaps=gaps,
-              born_gap=study["born_gap"], born_stiffness=study["born_stiffness"])
+              born_gap=study["born_gap"], born_stiffness=study["born_stiffness"],
+              van_der_waals_model=study["van_der_waals_model"])
 cases = [("paper", fig4["debye_length"], fig4["surface_potential"])]
 if fig4.get("described_shape"):
     shape = fig4["described_shape"]

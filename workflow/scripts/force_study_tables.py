@@ -10,7 +10,8 @@ grid = study["grid"]
 gaps = forcecurves.gap_grid(study["gap_min"], study["gap_max"], study["num_gaps"], "log")
 axes = (grid["ionic_strength"], grid["surface_potential"], grid["diameter"],
         grid["hamaker_constant"], gaps)
-model = dict(double_layer_model=study["double_layer_model"], born_gap=study["born_gap"])
+model = dict(double_layer_model=study["double_layer_model"], born_gap=study["born_gap"],
+             van_der_waals_model=study["van_der_waals_model"])
 curves = forcecurves.study_curves(*axes, born_stiffness=study["born_stiffness"], **model)
 summary = forcecurves.study_summary(*axes, **model)
 critical = forcecurves.critical_potentials(grid["critical_ionic_strength"], grid["diameter"],
