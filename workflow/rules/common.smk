@@ -2,7 +2,6 @@
 # runs and the input functions.  Nothing here starts a job; every check runs before the DAG
 # is built.  Every refusal is one WorkflowError "config: <key> ... <what is allowed>".
 import json
-import re
 from pathlib import Path
 
 import pandas as pd
@@ -12,6 +11,7 @@ from snakemake.utils import Paramspace, validate
 
 from claysed.analysis.experimental import CLAIMS_SUFFIX, load_experimental
 from claysed.engine import load_config
+from claysed.engine.config import EXPONENT_NUMBER
 from claysed.errors import ConfigError, describe_schema_error
 
 
@@ -35,8 +35,8 @@ for _file in [*workflow.configfiles, *workflow.config_settings.configfiles]:
         )
 
 # PyYAML follows YAML 1.1, where "1e-3" (no dot) is a string, not a number.  Read every such
-# string as the number it spells, so that 1e-3 and 0.001 mean the same thing everywhere.
-_EXPONENT_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)[eE][+-]?\d+")
+# string as the number it spells (the engine's rule, claysed.engine.config.EXPONENT_NUMBER),
+# so that 1e-3 and 0.001 mean the same thing everywhere.
 
 
 def _exponent_strings_to_float(node):
@@ -44,7 +44,7 @@ def _exponent_strings_to_float(node):
         return {k: _exponent_strings_to_float(v) for k, v in node.items()}
     if isinstance(node, list):
         return [_exponent_strings_to_float(v) for v in node]
-    if isinstance(node, str) and _EXPONENT_NUMBER.fullmatch(node):
+    if isinstance(node, str) and EXPONENT_NUMBER.fullmatch(node):
         return float(node)
     return node
 
