@@ -625,6 +625,8 @@ def _euler_rows(lo, hi, x, y, radius, zeta, mobile, fx, fy, tstart, tpair, pfx, 
         if mobile[i]:
             x[i] = x[i] + fx[i] / zeta[i] * dt
             y[i] = y[i] + fy[i] / zeta[i] * dt
+            # the walls of enforce_walls' single-particle path, written out: a shared njit
+            # helper here (even inline="always") made this pass 1.8x slower
             if side:
                 x[i] += max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0)
             if floor or top:
