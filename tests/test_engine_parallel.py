@@ -5,7 +5,7 @@
   bit-identical for every chunking, in the production method (bonds, captures, deposition)
   and in the fixed-step mode.
 * The fixed-step benchmark mode moves single particles in one fused pass
-  (``kernels.euler_singletons``).  It must be the explicit Euler step of the same force
+  (``claysed.engine.euler.euler_singletons``).  It must be the explicit Euler step of the same force
   laws: checked against an independent NumPy implementation (all pairs by brute force,
   no neighbour list, forces from the public ``claysed.forces`` API).
 """
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from claysed import electrolyte, forces
-from claysed.engine import kernels, load_config, run, simulate
+from claysed.engine import load_config, pairs, run, simulate
 
 
 def _same(a, b):
@@ -30,7 +30,7 @@ def _same(a, b):
 @pytest.mark.parametrize("ionic_strength", [1.0, 0.001])
 def test_production_run_is_bit_identical_for_any_chunking(monkeypatch, ionic_strength):
     # chunk even this small system, into as many chunks as asked (more than the cores too)
-    monkeypatch.setattr(run, "force_chunks", lambda n, threads: kernels.chunk_bounds(n, threads))
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: pairs.chunk_bounds(n, threads))
     cfg = load_config({"physics": {"ionic_strength": ionic_strength}, "particles": {"num_particles": 300},
                        "numerics": {"duration": 1.5, "frame_interval": 0.5}})
     serial = simulate(cfg, progress=False, threads=1)
@@ -52,7 +52,7 @@ def _fixed_step_config(dt, steps):
 
 
 def test_fixed_step_run_is_bit_identical_for_any_chunking(monkeypatch):
-    monkeypatch.setattr(run, "force_chunks", lambda n, threads: kernels.chunk_bounds(n, threads))
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: pairs.chunk_bounds(n, threads))
     cfg = _fixed_step_config(1e-7, 50)
     _same(simulate(cfg, progress=False, threads=1), simulate(cfg, progress=False, threads=3))
 

@@ -131,57 +131,51 @@ def claysed_config(args, dt: float, sys_: dict):
                                      "neighbour_skin": args.skin, "duration": 1.0, "frame_interval": 1.0}})
 
 
-def claysed_arrays(args, dt, sys_):
-    from claysed.engine.run import _derived
+def claysed_records(args, dt, sys_, x, y):
+    """The engine's records (state.Params, state.Bodies, state.Work) for this system."""
+    from claysed.engine.run import _setup
 
     cfg = claysed_config(args, dt, sys_)
     state = InitialState(sys_["x"], sys_["y"], sys_["radius"], sys_["psi"], sys_["box_w"], sys_["box_h"])
-    zeta, rot_drag, weight, params, flags, _ = _derived(cfg, state)
-    return zeta, rot_drag, weight, params, flags
+    n = sys_["x"].size
+    label = np.arange(n, dtype=np.int64)
+    params, bodies, work, _ = _setup(cfg, state, x, y, label, np.ones(n, np.bool_), np.full(n, np.nan))
+    return params, bodies, work
 
 
 def claysed_fixed_steps(args, sys_, dt, steps):
     """``steps`` explicit-Euler steps of the engine's fixed-step mode; returns (wall, x, y)."""
     import numba
 
-    from claysed.engine import kernels
+    from claysed.engine import faults, heun, state
     from claysed.engine.run import force_chunks
 
-    zeta, rot_drag, weight, params, flags = claysed_arrays(args, dt, sys_)
     n = sys_["x"].size
-    bounds = force_chunks(n, numba.get_num_threads())  # what simulate() uses: serial below 2,000
     x, y = sys_["x"].copy(), sys_["y"].copy()
-    label = np.arange(n, dtype=np.int64)
-    mobile = np.ones(n, np.bool_)
-    bond_time = np.full(n, np.nan)
-    counters = np.zeros(7, np.int64)
+    params, bodies, work = claysed_records(args, dt, sys_, x, y)
+    bounds = force_chunks(n, numba.get_num_threads())  # what simulate() uses: serial below 2,000
+    counters = np.zeros(state.NUM_COUNTERS, np.int64)
     fault = np.zeros(5)
     start = time.perf_counter()
-    status, _ = kernels.advance(x, y, sys_["radius"], sys_["psi"], zeta, rot_drag, weight, label, mobile,
-                                bond_time, params, flags, 0.0, 1.0, steps, counters, fault, bounds)
+    status, _ = heun.advance(bodies, params, work, 0.0, 1.0, steps, counters, fault, bounds)
     wall = time.perf_counter() - start
-    if status != kernels.FAULT_STEP_LIMIT or counters[0] != steps:
+    if status != faults.FAULT_STEP_LIMIT or counters[state.C_STEPS] != steps:
         raise RuntimeError(f"claysed fixed-step run ended with status {status} after {counters[0]} steps: {fault}")
     return wall, x, y
 
 
 def claysed_pair_forces(args, sys_):
     """Per-particle pair-force sums (N) from the engine's own kernel ``pair_forces``."""
-    from claysed.engine import kernels
+    from claysed.engine import clusters, neighbours, pairs
 
-    zeta, rot_drag, weight, params, flags = claysed_arrays(args, 1e-10, sys_)
     n = sys_["x"].size
-    x, y, r = sys_["x"], sys_["y"], sys_["radius"]
-    label = np.arange(n, dtype=np.int64)
-    mobile = np.ones(n, np.bool_)
-    start, idx = kernels.build_neighbours(x, y, r, label, sys_["box_w"], True, args.cutoff + args.skin)
-    tstart, tpair = kernels.transpose_neighbours(start, idx)
-    czeta, cx, cy, cxi, mobility = (np.empty(n) for _ in range(5))
-    kernels.cluster_geometry(x, y, zeta, rot_drag, label, mobile, czeta, cx, cy, cxi, mobility, True)
+    x, y = sys_["x"].copy(), sys_["y"].copy()
+    params, bodies, work = claysed_records(args, 1e-10, sys_, x, y)
+    nl = neighbours.neighbour_list(bodies, params)
+    rig = work.rig
+    clusters.cluster_geometry(bodies, x, y, rig, True)
     fx, fy = np.zeros(n), np.zeros(n)
-    kernels.pair_forces(x, y, r, sys_["psi"], label, mobility, start, idx, tstart, tpair, params, flags, fx, fy,
-                        np.zeros(idx.size, np.uint8), np.empty(idx.size), np.empty(idx.size),
-                        kernels.chunk_bounds(n, 1), True)
+    pairs.pair_forces(bodies, x, y, rig.mobility, nl, params, fx, fy, nl.capture, pairs.chunk_bounds(n, 1), True)
     return fx, fy
 
 
@@ -624,7 +618,7 @@ def main() -> None:
     if "bench" not in skip:
         print(f"\n== fixed-step throughput: explicit Euler, dt = {args.dt:g} s, same N, cutoff, dt and steps; "
               f"median of {args.repeats} alternating runs ==")
-        print("claysed: numerics.fixed_time_step + bonding: false, wall time of kernels.advance (includes its one "
+        print("claysed: numerics.fixed_time_step + bonding: false, wall time of heun.advance (includes its one "
               "neighbour-list build); '2 workers' = NUMBA_NUM_THREADS=2: pair forces and the Euler pass in 2 "
               "chunks (serial below 2,000 particles, as simulate() does).  LAMMPS: 'Loop time' of the run "
               "(excludes setup), 1 or 2 MPI ranks.")

@@ -2,7 +2,7 @@
 
 This is the plain-Python side of the engine: it converts the validated
 :class:`~claysed.engine.config.RunConfig` into the kernels' arrays (SI units throughout),
-calls :func:`claysed.engine.kernels.advance` once per stored frame, reports progress, and
+calls the integrator (:func:`claysed.engine.heun.advance`) once per stored frame, reports progress, and
 writes checkpoints and the final trajectory atomically.
 """
 
@@ -23,8 +23,9 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from claysed import constants, electrolyte, forces
-from claysed.engine import kernels
+from claysed import electrolyte
+from claysed.engine import faults, heun, pairs
+from claysed.engine import state as engine_state
 from claysed.engine.config import RunConfig
 from claysed.engine.initial import InitialState, check_initial_state, make_initial_state
 from claysed.errors import ConfigError, SimulationError
@@ -44,7 +45,7 @@ def force_chunks(n: int, threads: int) -> np.ndarray:
     particles on ``threads`` threads (at most Numba's thread count, NUMBA_NUM_THREADS).
     Results are bit-identical for every chunking; only the wall time changes."""
     threads = max(1, min(int(threads), numba.get_num_threads()))
-    return kernels.chunk_bounds(n, threads if n >= PARALLEL_MIN_PARTICLES else 1)
+    return pairs.chunk_bounds(n, threads if n >= PARALLEL_MIN_PARTICLES else 1)
 
 
 @dataclass
@@ -64,40 +65,13 @@ class Trajectory:
     wall_time: float  # s
 
 
-def _derived(config: RunConfig, state: InitialState):
-    """Kernel arrays: per-particle drag, rotational drag, weight; params and flags."""
-    ph, nu, dom = config.physics, config.numerics, config.domain
-    diameter = 2.0 * state.radius
-    zeta = np.asarray(forces.stokes_drag_coefficient(diameter, ph.viscosity), dtype=float)  # Eqs. 3-5
-    rot_drag = math.pi * ph.viscosity * diameter**3  # 8 pi mu a^3 of each sphere
-    weight = np.asarray(forces.buoyant_weight(diameter, ph.solid_density, ph.water_density, ph.gravity), dtype=float)
+def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_time):
+    """The kernels' records (state.Params, state.Bodies, state.Work) and the Debye length."""
+    params = engine_state.make_params(config, state.box_width, state.box_height)
+    bodies = engine_state.make_bodies(config, state, x, y, label, mobile, bond_time)
+    ph = config.physics
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
-    params = np.zeros(kernels.NUM_PARAMS)
-    params[kernels.P_BOX_W] = state.box_width
-    params[kernels.P_BOX_H] = state.box_height
-    params[kernels.P_KAPPA] = 1.0 / debye
-    params[kernels.P_EPS_DL] = constants.VACUUM_PERMITTIVITY * ph.relative_permittivity * ph.double_layer_prefactor_scale
-    params[kernels.P_VT] = float(electrolyte.thermal_voltage(ph.temperature))
-    params[kernels.P_HAMAKER] = ph.hamaker_constant
-    params[kernels.P_BORN_GAP] = ph.born_gap
-    params[kernels.P_BORN_K] = ph.born_stiffness
-    params[kernels.P_CUTOFF] = nu.interaction_cutoff
-    params[kernels.P_SKIN] = nu.neighbour_skin
-    params[kernels.P_CAPTURE] = nu.capture_gap
-    params[kernels.P_STIFF] = nu.stiffness_factor
-    params[kernels.P_DISP] = nu.displacement_fraction
-    params[kernels.P_DT_MAX] = nu.max_time_step
-    params[kernels.P_DT_MIN] = nu.min_time_step
-    params[kernels.P_MAX_PEN] = nu.max_born_penetration
-    params[kernels.P_SECONDARY_RATE] = nu.secondary_bond_rate
-    params[kernels.P_DT_FIXED] = nu.fixed_time_step or 0.0
-    flags = np.zeros(kernels.NUM_FLAGS, np.int64)
-    flags[kernels.F_PERIODIC] = int(dom.side_boundary == "periodic")
-    flags[kernels.F_TOP_WALL] = int(dom.top_boundary == "wall")
-    flags[kernels.F_DL_MODEL] = forces.model_code("double_layer", ph.double_layer_model)
-    flags[kernels.F_VDW_MODEL] = forces.model_code("van_der_waals", ph.van_der_waals_model)
-    flags[kernels.F_BONDING] = int(nu.bonding)
-    return zeta, rot_drag, weight, params, flags, debye
+    return params, bodies, engine_state.new_work(state.radius.size), debye
 
 
 def frame_times(duration: float, interval: float) -> np.ndarray:
@@ -117,11 +91,11 @@ def config_digest(config: RunConfig) -> str:
 
 
 _FAULTS = {
-    kernels.FAULT_NONFINITE_FORCE: "non-finite force",
-    kernels.FAULT_BORN_PENETRATION: "Born-wall penetration beyond numerics.max_born_penetration",
-    kernels.FAULT_STEP_COLLAPSE: "time step collapsed below numerics.min_time_step",
-    kernels.FAULT_LEFT_DOMAIN: "particle left the domain",
-    kernels.FAULT_STEP_LIMIT: "step limit reached",
+    faults.FAULT_NONFINITE_FORCE: "non-finite force",
+    faults.FAULT_BORN_PENETRATION: "Born-wall penetration beyond numerics.max_born_penetration",
+    faults.FAULT_STEP_COLLAPSE: "time step collapsed below numerics.min_time_step",
+    faults.FAULT_LEFT_DOMAIN: "particle left the domain",
+    faults.FAULT_STEP_LIMIT: "step limit reached",
 }
 
 
@@ -131,13 +105,13 @@ def _raise_fault(status: int, fault: np.ndarray) -> None:
     parts = [f"simulation stopped at t = {t:.6g} s: {what}", f"particle {int(i)}"]
     if j >= 0:
         parts[-1] = f"particles {int(i)} and {int(j)}"
-    if status == kernels.FAULT_STEP_COLLAPSE:
+    if status == faults.FAULT_STEP_COLLAPSE:
         parts.append(f"dt = {dt:.3g} s, closest gap {value:.3g} m")
-    elif status == kernels.FAULT_BORN_PENETRATION:
+    elif status == faults.FAULT_BORN_PENETRATION:
         parts.append(f"gap = {value:.4g} m")
-    elif status == kernels.FAULT_LEFT_DOMAIN:  # above 100 box heights, or a non-finite position
+    elif status == faults.FAULT_LEFT_DOMAIN:  # above 100 box heights, or a non-finite position
         parts.append(f"y = {value:.4g} m")
-    elif status == kernels.FAULT_NONFINITE_FORCE:
+    elif status == faults.FAULT_NONFINITE_FORCE:
         parts.append(f"force value = {value:.4g} N")
     raise SimulationError("; ".join(parts))
 
@@ -221,7 +195,6 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     state = make_initial_state(config)
     periodic = config.domain.side_boundary == "periodic"
     check_initial_state(state, periodic)
-    zeta, rot_drag, weight, params, flags, debye = _derived(config, state)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
     xs = np.empty((times.size, n))
@@ -233,7 +206,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     label = np.arange(n, dtype=np.int64)
     mobile = np.ones(n, dtype=np.bool_)
     bond_time = np.full(n, np.nan)
-    counters = np.zeros(7, np.int64)
+    counters = np.zeros(engine_state.NUM_COUNTERS, np.int64)
     first = 0
     digest = config_digest(config)
     checkpoint = Path(checkpoint) if checkpoint is not None else None
@@ -243,12 +216,13 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         x, y, label, mobile = saved["x"], saved["y"], saved["label"], saved["mobile"].astype(np.bool_)
         xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
         ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
-        counters = saved["counters"].astype(np.int64)
+        counters[: saved["counters"].size] = saved["counters"]
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
     else:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
+    params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time)
     fault = np.zeros(5)
     bounds = force_chunks(n, threads)
     bar = _Progress(float(times[-1]), progress)
@@ -256,10 +230,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     last_checkpoint = wallclock.perf_counter()
     try:
         for k in range(first + 1, times.size):
-            status, _ = kernels.advance(x, y, state.radius, state.surface_potential, zeta, rot_drag, weight,
-                                        label, mobile, bond_time, params, flags, float(times[k - 1]), float(times[k]),
-                                        max_steps_per_frame, counters, fault, bounds)
-            if status != kernels.OK:
+            status, _ = heun.advance(bodies, params, work, float(times[k - 1]), float(times[k]),
+                                     max_steps_per_frame, counters, fault, bounds)
+            if status != faults.OK:
                 _raise_fault(status, fault)
             xs[k] = np.mod(x, state.box_width) if periodic else x
             ys[k], ids[k], dep[k] = y, label, ~mobile[label]
@@ -273,7 +246,6 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         bar.close()
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
-    names = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
-             "steps_stiffness_limited", "steps_displacement_limited")
+    names = engine_state.COUNTER_NAMES
     return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
                       wallclock.perf_counter() - started)

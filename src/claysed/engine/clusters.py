@@ -1,0 +1,172 @@
+"""Rigid clusters: drag geometry, rigid-body velocities, exact rigid moves, merges.
+
+Free draining (the paper's Eqs. 3-5): a cluster's translational drag is the sum of its
+members' Stokes drags, its rotational drag about the drag centre is
+sum(zeta_i rho_i^2 + pi mu d_i^3).  A cluster is indexed by its label (lowest member);
+``singletons`` (no bonds yet) selects the cheap paths, which give the same bits as the
+general formulas with each particle its own drag centre.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+
+from claysed.engine.neighbours import min_image
+
+
+@numba.njit(cache=True)
+def _singleton_geometry(b, r):
+    for i in range(b.x.size):
+        r.czeta[i] = b.zeta[i]
+        r.cx[i] = b.x[i]
+        r.cy[i] = b.y[i]
+        r.cxi[i] = b.rot_drag[i]
+        r.mobility[i] = 1.0 / b.zeta[i] if b.mobile[i] else 0.0
+
+
+@numba.njit(cache=True)
+def cluster_geometry(b, x, y, r, singletons):
+    """Per cluster (at its label): drag sum, drag centre and rotational drag of the
+    members at positions (x, y); per particle: the mobility bound 1/zeta_c + rho^2/xi_c
+    of its contact points (0 if the cluster is deposited)."""
+    if singletons:
+        _singleton_geometry(b, r)
+        return
+    n, label, zeta = x.size, b.label, b.zeta
+    czeta, cx, cy, cxi = r.czeta, r.cx, r.cy, r.cxi
+    for i in range(n):
+        czeta[i] = 0.0
+        cx[i] = 0.0
+        cy[i] = 0.0
+        cxi[i] = 0.0
+    for i in range(n):
+        c = label[i]
+        czeta[c] += zeta[i]
+        cx[c] += zeta[i] * x[i]
+        cy[c] += zeta[i] * y[i]
+    for i in range(n):
+        if label[i] == i:
+            cx[i] /= czeta[i]
+            cy[i] /= czeta[i]
+    for i in range(n):
+        c = label[i]
+        rx, ry = x[i] - cx[c], y[i] - cy[c]
+        cxi[c] += zeta[i] * (rx * rx + ry * ry) + b.rot_drag[i]
+    for i in range(n):
+        c = label[i]
+        # pair forces act along lines of centres through member i's centre, so the lever
+        # arm of any of them about the drag centre is at most |rho_i|
+        rx, ry = x[i] - cx[c], y[i] - cy[c]
+        r.mobility[i] = 1.0 / czeta[c] + (rx * rx + ry * ry) / cxi[c] if b.mobile[c] else 0.0
+
+
+@numba.njit(cache=True)
+def cluster_velocities(b, x, y, r, singletons):
+    """Rigid-body velocities from the per-particle forces r.fx, r.fy: V_c = F_c / zeta_c,
+    omega_c = T_c / xi_c, and each particle's velocity V_c + omega_c x rho_i (zero for
+    deposited clusters)."""
+    n, label, mobile = x.size, b.label, b.mobile
+    fx, fy, cfx, cfy, ctq, cx, cy, czeta = r.fx, r.fy, r.cfx, r.cfy, r.ctq, r.cx, r.cy, r.czeta
+    if singletons:  # no lever arms: no torque
+        for i in range(n):
+            cfx[i] = fx[i]
+            cfy[i] = fy[i]
+            ctq[i] = 0.0
+            r.vx[i] = fx[i] / czeta[i] if mobile[i] else 0.0
+            r.vy[i] = fy[i] / czeta[i] if mobile[i] else 0.0
+        return
+    for i in range(n):
+        cfx[i] = 0.0
+        cfy[i] = 0.0
+        ctq[i] = 0.0
+    for i in range(n):
+        c = label[i]
+        cfx[c] += fx[i]
+        cfy[c] += fy[i]
+        ctq[c] += (x[i] - cx[c]) * fy[i] - (y[i] - cy[c]) * fx[i]
+    for i in range(n):
+        c = label[i]
+        w = ctq[c] / r.cxi[c] if mobile[c] else 0.0
+        r.vx[i] = cfx[c] / czeta[c] - w * (y[i] - cy[c]) if mobile[c] else 0.0
+        r.vy[i] = cfy[c] / czeta[c] + w * (x[i] - cx[c]) if mobile[c] else 0.0
+
+
+@numba.njit(cache=True)
+def move_clusters(b, x, y, r, dt, singletons):
+    """Rotate each mobile cluster about its drag centre by omega dt and translate it by
+    V dt, from the net force and torque in r; positions (x, y) are updated in place."""
+    label, mobile, cx, cy, czeta = b.label, b.mobile, r.cx, r.cy, r.czeta
+    if singletons:  # a particle turning about its own centre stays put
+        for i in range(x.size):
+            if mobile[i]:
+                x[i] = cx[i] + r.cfx[i] / czeta[i] * dt
+                y[i] = cy[i] + r.cfy[i] / czeta[i] * dt
+        return
+    for i in range(x.size):
+        c = label[i]
+        if not mobile[c]:
+            continue
+        theta = r.ctq[c] / r.cxi[c] * dt
+        ct, st = math.cos(theta), math.sin(theta)
+        rx, ry = x[i] - cx[c], y[i] - cy[c]
+        x[i] = cx[c] + r.cfx[c] / czeta[c] * dt + ct * rx - st * ry
+        y[i] = cy[c] + r.cfy[c] / czeta[c] * dt + st * rx + ct * ry
+
+
+@numba.njit(cache=True)
+def _translate(b, c, sx, sy):
+    for k in range(b.x.size):
+        if b.label[k] == c:
+            b.x[k] += sx
+            b.y[k] += sy
+
+
+@numba.njit(cache=True)
+def close_to_gap(b, i, j, target, p):
+    """Translate the clusters of i and j along their line of centres, each by its share
+    of translational mobility (1/zeta_c), until the pair's gap is ``target``: the
+    nanosecond fall from the capture gap into the primary minimum, done in one move."""
+    dx = min_image(b.x[j] - b.x[i], p.box_w, p.periodic)
+    dy = b.y[j] - b.y[i]
+    dist = math.sqrt(dx * dx + dy * dy)
+    delta = dist - b.radius[i] - b.radius[j] - target
+    ci, cj = b.label[i], b.label[j]
+    zi, zj = 0.0, 0.0
+    for k in range(b.x.size):
+        if b.label[k] == ci:
+            zi += b.zeta[k]
+        elif b.label[k] == cj:
+            zj += b.zeta[k]
+    mi = 1.0 / zi if b.mobile[ci] else 0.0
+    mj = 1.0 / zj if b.mobile[cj] else 0.0
+    if mi + mj == 0.0:
+        return
+    ux, uy = dx / dist, dy / dist
+    si, sj = delta * mi / (mi + mj), delta * mj / (mi + mj)
+    _translate(b, ci, si * ux, si * uy)
+    _translate(b, cj, -(sj * ux), -(sj * uy))
+
+
+@numba.njit(cache=True)
+def merge_clusters(b, a_particle, b_particle, p):
+    """Bond particle a's cluster and particle b's cluster into one rigid cluster labelled
+    by the smaller root.  Across the periodic seam, the absorbed cluster is shifted by a
+    whole box width so that the bonded pair is contiguous in unwrapped x."""
+    label, x = b.label, b.x
+    la, lb = label[a_particle], label[b_particle]
+    if la == lb:
+        return
+    keep, gone = (la, lb) if la < lb else (lb, la)
+    # the member of the absorbed cluster, and its partner in the kept one
+    p_keep, p_gone = (a_particle, b_particle) if keep == la else (b_particle, a_particle)
+    shift = 0.0
+    if p.periodic:
+        dx = x[p_gone] - x[p_keep]
+        shift = min_image(dx, p.box_w, True) - dx
+    b.mobile[keep] = b.mobile[keep] and b.mobile[gone]
+    for i in range(x.size):
+        if label[i] == gone:
+            label[i] = keep
+            x[i] += shift

@@ -1,0 +1,187 @@
+"""The deterministic integrator: overdamped rigid clusters, adaptive explicit Heun.
+
+:func:`advance` is the algorithm of docs/engine.md ("The method"), step by step:
+rebuild the neighbour list when stale, deposit clusters on the floor, evaluate forces
+(external plus pairs), carry out the bonds the pair loop flagged, then either the fused
+fixed-step Euler pass, a fixed-step cluster Euler step, or an adaptive Heun step whose dt
+is bounded by the pair stiffness, by the displacement bound and by the frame time.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from claysed.engine.bonds import apply_captures, deposit
+from claysed.engine.clusters import cluster_geometry, cluster_velocities, move_clusters
+from claysed.engine.euler import euler_clusters, euler_singletons
+from claysed.engine.faults import (FAULT_BORN_PENETRATION, FAULT_STEP_COLLAPSE, FAULT_STEP_LIMIT, OK,
+                                   check_domain, check_finite, record)
+from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list
+from claysed.engine.pairs import pair_forces
+from claysed.engine.state import C_DISP_LIMITED, C_REBUILDS, C_STEPS, C_STIFF_LIMITED
+from claysed.engine.walls import enforce_walls, external_forces
+
+
+@numba.njit(cache=True)
+def displacement_limit(b, x, y, nl, vx, vy, p):
+    """Largest dt for which no listed pair closes by more than ``displacement_fraction``
+    of its gap (normal approach, plus the second-order closing of a tangential slide
+    s, s^2 / 2(r_i + r_j)), and no mobile particle falls by more than that fraction of
+    its gap to the floor."""
+    frac, radius, label, start, idx = p.displacement_fraction, b.radius, b.label, nl.start, nl.idx
+    dt = np.inf
+    for i in range(y.size):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            if label[i] == label[j]:
+                continue
+            dx = min_image(x[j] - x[i], p.box_w, p.periodic)
+            dy = y[j] - y[i]
+            dist = math.sqrt(dx * dx + dy * dy)
+            g = max(dist - radius[i] - radius[j], 0.0)
+            ux, uy = dx / dist, dy / dist
+            dvx, dvy = vx[j] - vx[i], vy[j] - vy[i]
+            closing = -(dvx * ux + dvy * uy)
+            if closing > 0.0:
+                dt = min(dt, frac * g / closing)
+            tx, ty = dvx + closing * ux, dvy + closing * uy
+            slide = math.sqrt(tx * tx + ty * ty)
+            if slide > 0.0:
+                dt = min(dt, math.sqrt(2.0 * frac * g * (radius[i] + radius[j])) / slide)
+        if b.mobile[label[i]] and vy[i] < 0.0:
+            dt = min(dt, frac * max(y[i] - radius[i], 0.0) / (-vy[i]))
+    return dt
+
+
+@numba.njit(cache=True)
+def choose_step(b, p, nl, r, rate, t, t_end, counters):
+    """The adaptive dt: the smallest of max_time_step, the time to t_end, the stiffness
+    bound stiffness_factor / rate and the displacement bound; counts which bound won."""
+    dt = min(p.dt_max, t_end - t)
+    dt_stiff = p.stiffness_factor / rate if rate > 0.0 else np.inf
+    dt_disp = displacement_limit(b, b.x, b.y, nl, r.vx, r.vy, p)
+    if dt_stiff < dt and dt_stiff <= dt_disp:
+        counters[C_STIFF_LIMITED] += 1
+        dt = dt_stiff
+    elif dt_disp < dt:
+        counters[C_DISP_LIMITED] += 1
+        dt = dt_disp
+    return dt
+
+
+@numba.njit(cache=True)
+def _average_rates(b, r, q):
+    """Heun's trapezoidal average of the start (r) and predicted (q) net force and angular
+    velocity of each cluster, into r."""
+    for c in range(b.x.size):
+        if b.label[c] == c:
+            r.cfx[c] = 0.5 * (r.cfx[c] + q.cfx[c])
+            r.cfy[c] = 0.5 * (r.cfy[c] + q.cfy[c])
+            r.ctq[c] = 0.5 * (r.ctq[c] / r.cxi[c] + q.ctq[c] / q.cxi[c]) * r.cxi[c]
+
+
+@numba.njit(cache=True)
+def heun_step(b, p, w, nl, dt, singletons, bounds):
+    """Heun (explicit trapezoidal) step of every cluster: an Euler predictor, forces again
+    at the predicted positions, then one exact rigid move from the start with the averaged
+    V and omega.  w.rig holds the start's geometry and rates."""
+    r, q, xp, yp = w.rig, w.rig_p, w.xp, w.yp
+    xp[:] = b.x
+    yp[:] = b.y
+    move_clusters(b, xp, yp, r, dt, singletons)
+    enforce_walls(b, xp, yp, p, w.push, singletons)
+    cluster_geometry(b, xp, yp, q, singletons)
+    external_forces(b, q.fx, q.fy)
+    pair_forces(b, xp, yp, q.mobility, nl, p, q.fx, q.fy, nl.capture_p, bounds, True)
+    cluster_velocities(b, xp, yp, q, singletons)
+    _average_rates(b, r, q)
+    euler_clusters(b, p, r, w.push, dt, singletons)
+
+
+@numba.njit(cache=True)
+def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, counters, fault):
+    """One step of the rigid clusters from the forces in w.rig: a fixed-step Euler step,
+    or an adaptive Heun step (a step collapse below dt_min is a fault naming the closest
+    pair ``closest`` = (i, j, gap)).  Returns (dt, status)."""
+    status = check_finite(w.rig.fx, w.rig.fy, t, fault)
+    if status != OK:
+        return 0.0, status
+    cluster_velocities(b, b.x, b.y, w.rig, singletons)
+    if p.dt_fixed > 0.0:
+        dt = min(p.dt_fixed, t_end - t)
+        euler_clusters(b, p, w.rig, w.push, dt, singletons)
+        return dt, OK
+    dt = choose_step(b, p, nl, w.rig, rate, t, t_end, counters)
+    if dt < p.dt_min and t + dt < t_end:
+        record(fault, t, closest[0], closest[1], closest[2])
+        fault[4] = dt
+        return dt, FAULT_STEP_COLLAPSE
+    heun_step(b, p, w, nl, dt, singletons, bounds)
+    return dt, OK
+
+
+@numba.njit(cache=True)
+def _singletons(label):
+    for i in range(label.size):
+        if label[i] != i:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
+    """Integrate bodies ``b`` from time ``t`` to ``t_end`` (s), or until a fault or
+    ``max_steps`` steps.  ``counters`` (state.C_*) accumulates; ``fault`` receives the
+    fault record.  ``bounds`` splits the pair-force rows into parallel chunks (one chunk:
+    serial); the result does not depend on it.  Returns (status, time reached)."""
+    r, fixed, half_skin_sq = w.rig, p.dt_fixed > 0.0, (0.5 * p.skin) ** 2
+    singletons = _singletons(b.label)  # no bonds yet: the cheap paths of the cluster kernels
+    nl = neighbour_list(b, p)
+    counters[C_REBUILDS] += 1
+    steps, stale, mobility_ok, moved_sq = 0, False, False, -1.0
+    while True:  # bonds and depositions are resolved before returning at t_end
+        if steps >= max_steps:
+            return FAULT_STEP_LIMIT, t
+        if stale or (moved_sq if moved_sq >= 0.0 else max_displacement_sq(b.x, b.y, nl.x_ref, nl.y_ref)) > half_skin_sq:
+            nl, stale = neighbour_list(b, p), False
+            counters[C_REBUILDS] += 1
+        moved_sq = -1.0
+        fused = fixed and singletons  # explicit Euler of single particles: one fused pass
+        if not (fused and mobility_ok):  # singletons in fixed-step mode: mobility changes only on deposition
+            cluster_geometry(b, b.x, b.y, r, singletons)
+            mobility_ok = fused
+        if deposit(b, p, counters):
+            mobility_ok = False
+            continue
+        external_forces(b, r.fx, r.fy)
+        rate, num_capture, min_gap, gi, gj = pair_forces(b, b.x, b.y, r.mobility, nl, p, r.fx, r.fy, nl.capture,
+                                                         bounds, not fused)
+        if num_capture > 0:
+            status = apply_captures(b, nl, p, t, counters, fault)
+            if status != OK:
+                return status, t
+            singletons, stale = False, True  # bonded pairs leave the list, shifted clusters need new images
+            continue
+        if t >= t_end:
+            return OK, t
+        if min_gap < p.born_gap - p.max_penetration:
+            record(fault, t, gi, gj, min_gap)
+            return FAULT_BORN_PENETRATION, t
+        if fused:
+            dt = min(p.dt_fixed, t_end - t)
+            moved_sq, status = euler_singletons(b, p, r, nl, dt, bounds, t, fault)
+        else:
+            dt, status = cluster_step(b, p, w, nl, rate, (gi, gj, min_gap), t, t_end, singletons, bounds, counters,
+                                      fault)
+        if status != OK:
+            return status, t
+        t = t + dt if t + dt < t_end else t_end
+        steps += 1
+        counters[C_STEPS] += 1
+        if not fixed:
+            status = check_domain(b.x, b.y, p.box_h, t, fault)
+            if status != OK:
+                return status, t

@@ -1,0 +1,183 @@
+"""Neighbour search: a cell list, a sorted half Verlet list of pairs from different
+clusters, and its transpose (each particle's column), as one :class:`Neighbours` record.
+
+Rows are sorted, so a force sum never depends on when the list was built: this is what
+makes a resumed run, and any thread count, bit-identical to an uninterrupted serial one.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numba
+import numpy as np
+
+
+class Neighbours(NamedTuple):
+    """Half Verlet list (pairs i < j) in CSR form, its transpose, per-pair work arrays and
+    the positions it was built at."""
+
+    start: np.ndarray  # int64[n+1]: row i is idx[start[i]:start[i+1]]
+    idx: np.ndarray  # int64[pairs]: j of each listed pair, increasing within a row
+    tstart: np.ndarray  # int64[n+1]: column j is tpair[tstart[j]:tstart[j+1]]
+    tpair: np.ndarray  # int64[pairs]: pair index (into idx) of each (i, j), increasing i
+    pfx: np.ndarray  # N, per pair: force on j (summed by the column pass)
+    pfy: np.ndarray  # N
+    capture: np.ndarray  # uint8, per pair: capture code of the step's first force pass
+    capture_p: np.ndarray  # uint8, per pair: codes of the corrector pass (ignored)
+    x_ref: np.ndarray  # m, positions at the build
+    y_ref: np.ndarray  # m
+
+
+@numba.njit(cache=True)
+def min_image(dx, box_w, periodic):
+    if periodic:  # 1 / box_w is hoisted out of the callers' loops; a division is not
+        return dx - box_w * math.floor(dx * (1.0 / box_w) + 0.5)
+    return dx
+
+
+@numba.njit(cache=True)
+def _cell_list(x, y, radius, box_w, periodic, reach):
+    """Bin particles into square cells of side 2 r_max + reach (columns span the period
+    when periodic, or the box plus a cell each side).  Returns (ncx, ncy, cell of each
+    particle, CSR start of each cell, particles by cell)."""
+    n = x.size
+    rmax = 0.0
+    ymin, ymax = y[0], y[0]
+    for i in range(n):
+        rmax = max(rmax, radius[i])
+        ymin = min(ymin, y[i])
+        ymax = max(ymax, y[i])
+    cell = 2.0 * rmax + reach
+    ncx = max(1, int(box_w // cell)) if periodic else max(1, int((box_w + 2 * cell) // cell))
+    ncy = max(1, int((ymax - ymin) // cell) + 1)
+    cw = box_w / ncx if periodic else cell
+    cell_of = np.empty(n, np.int64)
+    count = np.zeros(ncx * ncy + 1, np.int64)
+    for i in range(n):
+        xw = x[i] - box_w * math.floor(x[i] / box_w) if periodic else x[i] + cell
+        cx = min(max(int(xw / cw), 0), ncx - 1)
+        cy = min(max(int((y[i] - ymin) / cell), 0), ncy - 1)
+        cell_of[i] = cy * ncx + cx
+        count[cell_of[i] + 1] += 1
+    for c in range(ncx * ncy):
+        count[c + 1] += count[c]
+    fill = count[:-1].copy()
+    items = np.empty(n, np.int64)
+    for i in range(n):
+        items[fill[cell_of[i]]] = i
+        fill[cell_of[i]] += 1
+    return ncx, ncy, cell_of, count, items
+
+
+@numba.njit(cache=True)
+def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, fill):
+    """Visit the pairs (i, j > i) of different clusters in neighbouring cells within
+    ``reach`` of surface gap: count them per row into start[i + 1] (``fill`` False) or
+    write j at idx[start[i]...] (``fill`` True)."""
+    # neighbour cell columns: three distinct ones at most
+    offsets = np.array([-1, 0, 1]) if ncx >= 3 or not periodic else (np.array([0]) if ncx == 1 else np.array([0, 1]))
+    pos = start[:-1].copy()
+    for i in range(x.size):
+        cx, cy = cell_of[i] % ncx, cell_of[i] // ncx
+        for oy in range(-1, 2):
+            ky = cy + oy
+            if ky < 0 or ky >= ncy:
+                continue
+            for ox in offsets:
+                kx = cx + ox
+                if periodic:
+                    kx = kx % ncx
+                elif kx < 0 or kx >= ncx:
+                    continue
+                k = ky * ncx + kx
+                for t in range(count[k], count[k + 1]):
+                    j = items[t]
+                    if j <= i or label[j] == label[i]:
+                        continue
+                    dx = min_image(x[j] - x[i], box_w, periodic)
+                    dy = y[j] - y[i]
+                    if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
+                        if fill:
+                            idx[pos[i]] = j
+                            pos[i] += 1
+                        else:
+                            start[i + 1] += 1
+
+
+@numba.njit(cache=True)
+def _sort_rows(start, idx):
+    """Insertion-sort each row (rows are short): force sums never depend on the build."""
+    for i in range(start.size - 1):
+        lo, hi = start[i], start[i + 1]
+        for a in range(lo + 1, hi):
+            v = idx[a]
+            b = a - 1
+            while b >= lo and idx[b] > v:
+                idx[b + 1] = idx[b]
+                b -= 1
+            idx[b + 1] = v
+
+
+@numba.njit(cache=True)
+def build_neighbours(x, y, radius, label, box_w, periodic, reach):
+    """Half Verlet list (j > i, sorted) of pairs from different clusters whose surface gap
+    is below ``reach``; returns CSR arrays (start[n+1], idx)."""
+    ncx, ncy, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach)
+    start = np.zeros(x.size + 1, np.int64)
+    idx = np.empty(0, np.int64)
+    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, False)
+    for i in range(x.size):
+        start[i + 1] += start[i]
+    idx = np.empty(start[x.size], np.int64)
+    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, True)
+    _sort_rows(start, idx)
+    return start, idx
+
+
+@numba.njit(cache=True)
+def transpose_neighbours(start, idx):
+    """For each particle j, the listed pairs (i, j) with i < j, as CSR arrays
+    (tstart[n+1], tpair) of pair indices into ``idx``, in increasing i."""
+    n = start.size - 1
+    tstart = np.zeros(n + 1, np.int64)
+    for t in range(idx.size):
+        tstart[idx[t] + 1] += 1
+    for j in range(n):
+        tstart[j + 1] += tstart[j]
+    fill = tstart[:-1].copy()
+    tpair = np.empty(idx.size, np.int64)
+    for i in range(n):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            tpair[fill[j]] = t
+            fill[j] += 1
+    return tstart, tpair
+
+
+@numba.njit(cache=True)
+def neighbour_list(b, p):
+    """A fresh :class:`Neighbours` of bodies ``b`` within cutoff + skin."""
+    start, idx = build_neighbours(b.x, b.y, b.radius, b.label, p.box_w, p.periodic, p.cutoff + p.skin)
+    tstart, tpair = transpose_neighbours(start, idx)
+    m = idx.size
+    return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
+                      np.zeros(m, np.uint8), b.x.copy(), b.y.copy())
+
+
+@numba.njit(cache=True)
+def max_displacement_sq(x, y, x_ref, y_ref):
+    m = 0.0
+    for i in range(x.size):
+        dx, dy = x[i] - x_ref[i], y[i] - y_ref[i]
+        m = max(m, dx * dx + dy * dy)
+    return m
+
+
+@numba.njit(cache=True)
+def pair_of(start, idx, t):
+    """(i, j) of listed pair ``t``, or (-1, -1) for t < 0."""
+    if t < 0:
+        return -1, -1
+    return np.searchsorted(start, t, side="right") - 1, idx[t]

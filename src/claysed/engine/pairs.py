@@ -1,0 +1,136 @@
+"""The pair-force loop over the half neighbour list, serial or in parallel row chunks.
+
+Each listed pair's force comes from :func:`claysed.forces.kernels.pair_force` (the one
+place the pair laws live).  The loop also measures what the step control and the bond
+rules need: the largest pair relaxation rate |dF/dgap| (M_i + M_j), the smallest gap, and
+which pairs bond now (:mod:`claysed.engine.bonds`).
+
+Determinism: the first pass adds each pair's force on i to i's sum and stores its force
+on j per pair; the second pass adds each j's column of stored forces in increasing i.  So
+every particle's force is summed by one chunk in a fixed order, and the result is
+bit-identical for any chunking and thread count.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from claysed.engine.bonds import CAPTURE_NONE, CAPTURE_SECONDARY, capture_kind
+from claysed.engine.laws import net_pair_force
+from claysed.engine.neighbours import min_image, pair_of
+
+
+@numba.njit(cache=True)
+def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
+    """Rows lo..hi-1 of the half list at positions (x, y): add the force on i of each
+    listed pair (i, j) to fx[i], fy[i], store the force on j in nl.pfx[t], nl.pfy[t] and
+    the pair's capture code in capture[t].  Returns (largest relaxation rate, captures,
+    smallest gap, its pair index or -1)."""
+    radius, psi, label, start, idx, pfx, pfy = b.radius, b.psi, b.label, nl.start, nl.idx, nl.pfx, nl.pfy
+    need_slope = p.bonding or p.dt_fixed == 0.0  # fixed-step mode without bonding: no step control to feed
+    max_rate, num_capture, min_gap, min_t = 0.0, 0, np.inf, -1
+    for i in range(lo, hi):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            capture[t] = CAPTURE_NONE
+            pfx[t] = 0.0
+            pfy[t] = 0.0
+            if label[i] == label[j] or mobility[i] + mobility[j] == 0.0:
+                continue
+            dx = min_image(x[j] - x[i], p.box_w, p.periodic)
+            dy = y[j] - y[i]
+            dist_sq = dx * dx + dy * dy
+            outer = radius[i] + radius[j] + p.cutoff
+            if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
+                continue
+            dist = math.sqrt(dist_sq)
+            gap = dist - radius[i] - radius[j]
+            if gap >= p.cutoff:
+                continue
+            if gap < min_gap:
+                min_gap, min_t = gap, t
+            f = net_pair_force(gap, radius[i], radius[j], psi[i], psi[j], p)
+            # f > 0 repels: pushes j away from i along the line of centres
+            f_over_dist = f / dist
+            fx_ij, fy_ij = f_over_dist * dx, f_over_dist * dy
+            fx[i] -= fx_ij
+            fy[i] -= fy_ij
+            pfx[t] = fx_ij
+            pfy[t] = fy_ij
+            if not need_slope:
+                continue
+            # stiffness |dF/dgap| by a central difference of the same law
+            h = 1e-3 * max(gap, 1e-10)
+            slope = (net_pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], p)
+                     - net_pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], p)) / (2.0 * h)
+            rate = abs(slope) * (mobility[i] + mobility[j])
+            kind = capture_kind(gap, f, slope, rate, radius[i], radius[j], psi[i], psi[j], p)
+            capture[t] = kind
+            num_capture += kind != CAPTURE_NONE
+            if rate > max_rate and kind != CAPTURE_SECONDARY:  # a secondary bond leaves the step control
+                max_rate = rate
+    return max_rate, num_capture, min_gap, min_t
+
+
+@numba.njit(cache=True)
+def _gather_rows(lo, hi, nl, fx, fy):
+    """Add to fx[j], fy[j] (j in lo..hi-1) the forces stored by :func:`_pair_rows` for
+    the pairs (i, j), i < j, in increasing i."""
+    tstart, tpair, pfx, pfy = nl.tstart, nl.tpair, nl.pfx, nl.pfy
+    for j in range(lo, hi):
+        for s in range(tstart[j], tstart[j + 1]):
+            t = tpair[s]
+            fx[j] += pfx[t]
+            fy[j] += pfy[t]
+
+
+@numba.njit(cache=True, parallel=True)
+def _pair_forces_chunked(bounds, b, x, y, mobility, nl, p, fx, fy, capture, gather):
+    """:func:`_pair_rows` then :func:`_gather_rows` over the row ranges
+    ``bounds[c]..bounds[c+1]`` in parallel; per-chunk results reduced in chunk order."""
+    nchunks = bounds.size - 1
+    rates = np.zeros(nchunks)
+    counts = np.zeros(nchunks, np.int64)
+    gaps = np.empty(nchunks)
+    where = np.empty(nchunks, np.int64)
+    for c in numba.prange(nchunks):
+        rates[c], counts[c], gaps[c], where[c] = _pair_rows(bounds[c], bounds[c + 1], b, x, y, mobility, nl, p,
+                                                            fx, fy, capture)
+    if gather:
+        for c in numba.prange(nchunks):
+            _gather_rows(bounds[c], bounds[c + 1], nl, fx, fy)
+    max_rate, num_capture, min_gap, min_t = 0.0, 0, np.inf, -1
+    for c in range(nchunks):
+        max_rate = max(max_rate, rates[c])
+        num_capture += counts[c]
+        if gaps[c] < min_gap:
+            min_gap, min_t = gaps[c], where[c]
+    return max_rate, num_capture, min_gap, min_t
+
+
+@numba.njit(cache=True)
+def pair_forces(b, x, y, mobility, nl, p, fx, fy, capture, bounds, gather):
+    """Add the pair forces at positions (x, y) to fx, fy (which hold the external forces).
+
+    Flags the pairs that bond now in ``capture``.  With ``gather`` False the column pass
+    is left to the caller (:func:`claysed.engine.euler.euler_singletons` fuses it into its
+    move).  ``bounds`` (int64[chunks+1], 0 to n) splits the rows into chunks run in
+    parallel when there is more than one.  Returns (largest relaxation rate, number of
+    captures, smallest gap, i, j of that gap)."""
+    if bounds.size > 2:
+        max_rate, num_capture, min_gap, min_t = _pair_forces_chunked(bounds, b, x, y, mobility, nl, p, fx, fy,
+                                                                     capture, gather)
+    else:
+        max_rate, num_capture, min_gap, min_t = _pair_rows(0, x.size, b, x, y, mobility, nl, p, fx, fy, capture)
+        if gather:
+            _gather_rows(0, x.size, nl, fx, fy)
+    min_i, min_j = pair_of(nl.start, nl.idx, min_t)
+    return max_rate, num_capture, min_gap, min_i, min_j
+
+
+def chunk_bounds(n: int, chunks: int) -> np.ndarray:
+    """Row ranges of ``chunks`` nearly equal parts of 0..n (int64[chunks+1])."""
+    return np.linspace(0, n, max(1, min(chunks, n)) + 1).round().astype(np.int64)

@@ -1,0 +1,153 @@
+"""Named state of the engine's kernels, built in one place from a :class:`RunConfig`.
+
+Numba compiles a ``typing.NamedTuple`` as a struct: ``p.kappa`` in a kernel costs what a
+local float costs.  Three records travel into the kernels:
+
+* :class:`Params`, the run's constants (floats, booleans and model codes), read-only;
+* :class:`Bodies`, the per-particle arrays (positions and labels are updated in place);
+* :class:`Rigid`, the per-cluster work arrays of one force evaluation (drag sums, drag
+  centres, net forces and torques, per-particle velocities).
+
+The neighbour list is its own record (:class:`claysed.engine.neighbours.Neighbours`).
+Counters are a plain int64 array indexed by the ``C_*`` names below; status codes and
+fault records are in :mod:`claysed.engine.faults`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from claysed import constants, electrolyte, forces
+
+
+class Params(NamedTuple):
+    """Constants of one run, SI units."""
+
+    box_w: float  # m, box width (the period when periodic)
+    box_h: float  # m, box height (top wall height when top_wall)
+    kappa: float  # 1/m, inverse Debye length
+    eps_dl: float  # F/m, permittivity in the double-layer prefactor (times its scale)
+    vt: float  # V, thermal voltage kT/e
+    hamaker: float  # J
+    born_gap: float  # m
+    born_k: float  # N/m
+    cutoff: float  # m, surface gap beyond which pair forces are zero
+    skin: float  # m, Verlet skin
+    capture_gap: float  # m
+    stiffness_factor: float  # 1
+    displacement_fraction: float  # 1
+    dt_max: float  # s
+    dt_min: float  # s
+    max_penetration: float  # m below born_gap
+    secondary_rate: float  # 1/s
+    dt_fixed: float  # s; 0: adaptive Heun
+    periodic: bool  # side boundary periodic (else hard walls)
+    top_wall: bool  # hard top wall (else open)
+    bonding: bool  # bonds and deposition (else no bonds and a hard floor)
+    dl_model: int  # claysed.forces.kernels double-layer model code
+    vdw_model: int  # claysed.forces.kernels van der Waals model code
+
+
+class Bodies(NamedTuple):
+    """Per-particle arrays, length N.  A cluster is indexed by its label, the lowest member
+    index, so per-cluster values live at ``array[label]``."""
+
+    x: np.ndarray  # m, centre, unwrapped (a cluster stays contiguous across the seam)
+    y: np.ndarray  # m, centre height above the floor
+    radius: np.ndarray  # m
+    psi: np.ndarray  # V, surface potential
+    zeta: np.ndarray  # kg/s, Stokes drag 3 pi mu d
+    rot_drag: np.ndarray  # kg m^2/s, rotational drag pi mu d^3
+    weight: np.ndarray  # N, gravity minus buoyancy
+    label: np.ndarray  # int64, cluster label
+    mobile: np.ndarray  # bool, per cluster label: False once deposited
+    bond_time: np.ndarray  # s, when the particle first joined a cluster (NaN: never)
+
+
+class Rigid(NamedTuple):
+    """Work arrays of one rigid-cluster force evaluation, length N (per cluster at its
+    label, or per particle where marked)."""
+
+    czeta: np.ndarray  # kg/s, summed drag
+    cx: np.ndarray  # m, drag centre
+    cy: np.ndarray  # m
+    cxi: np.ndarray  # kg m^2/s, rotational drag about the drag centre
+    mobility: np.ndarray  # s/kg, per particle: mobility bound of its contact points
+    fx: np.ndarray  # N, per particle: external plus pair force
+    fy: np.ndarray  # N
+    cfx: np.ndarray  # N, net force
+    cfy: np.ndarray  # N
+    ctq: np.ndarray  # N m, net torque about the drag centre
+    vx: np.ndarray  # m/s, per particle velocity
+    vy: np.ndarray  # m/s
+
+
+def new_rigid(n: int) -> Rigid:
+    return Rigid(*(np.empty(n) for _ in Rigid._fields))
+
+
+# counters (int64 array) accumulated by the integrators
+C_STEPS, C_REBUILDS, C_PRIMARY, C_DEPOSITIONS, C_SECONDARY, C_STIFF_LIMITED, C_DISP_LIMITED = range(7)
+C_CORRECTOR_REJECTED = 7
+COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
+                 "steps_stiffness_limited", "steps_displacement_limited", "corrector_rejections")
+NUM_COUNTERS = len(COUNTER_NAMES)
+
+def make_params(config, box_width: float, box_height: float) -> Params:
+    """The kernels' constants from a validated RunConfig and the box of its initial state."""
+    ph, nu, dom = config.physics, config.numerics, config.domain
+    debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
+    return Params(
+        box_w=float(box_width),
+        box_h=float(box_height),
+        kappa=1.0 / debye,
+        eps_dl=constants.VACUUM_PERMITTIVITY * ph.relative_permittivity * ph.double_layer_prefactor_scale,
+        vt=float(electrolyte.thermal_voltage(ph.temperature)),
+        hamaker=float(ph.hamaker_constant),
+        born_gap=float(ph.born_gap),
+        born_k=float(ph.born_stiffness),
+        cutoff=float(nu.interaction_cutoff),
+        skin=float(nu.neighbour_skin),
+        capture_gap=float(nu.capture_gap),
+        stiffness_factor=float(nu.stiffness_factor),
+        displacement_fraction=float(nu.displacement_fraction),
+        dt_max=float(nu.max_time_step),
+        dt_min=float(nu.min_time_step),
+        max_penetration=float(nu.max_born_penetration),
+        secondary_rate=float(nu.secondary_bond_rate),
+        dt_fixed=float(nu.fixed_time_step or 0.0),
+        periodic=dom.side_boundary == "periodic",
+        top_wall=dom.top_boundary == "wall",
+        bonding=bool(nu.bonding),
+        dl_model=int(forces.model_code("double_layer", ph.double_layer_model)),
+        vdw_model=int(forces.model_code("van_der_waals", ph.van_der_waals_model)),
+    )
+
+
+def make_bodies(config, initial, x, y, label, mobile, bond_time) -> Bodies:
+    """Per-particle arrays: drag, rotational drag and buoyant weight from the sizes."""
+    ph = config.physics
+    diameter = 2.0 * initial.radius
+    zeta = np.asarray(forces.stokes_drag_coefficient(diameter, ph.viscosity), dtype=float)  # Eqs. 3-5
+    rot_drag = math.pi * ph.viscosity * diameter**3  # 8 pi mu a^3 of each sphere
+    weight = np.asarray(forces.buoyant_weight(diameter, ph.solid_density, ph.water_density, ph.gravity),
+                        dtype=float)
+    return Bodies(x, y, np.asarray(initial.radius, dtype=float), np.asarray(initial.surface_potential, dtype=float),
+                  zeta, np.asarray(rot_drag, dtype=float), weight, label, mobile, bond_time)
+
+
+class Work(NamedTuple):
+    """Work space of one integrator call, allocated once per run in plain Python."""
+
+    rig: Rigid  # the force evaluation at the step's start
+    rig_p: Rigid  # the Heun corrector's evaluation at the predicted positions
+    xp: np.ndarray  # m, predicted positions
+    yp: np.ndarray
+    push: np.ndarray  # float64[4 n], wall overlaps per cluster
+
+
+def new_work(n: int) -> Work:
+    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n))
