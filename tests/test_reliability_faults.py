@@ -70,7 +70,7 @@ def test_step_collapse_names_time_pair_step_and_gap(tmp_path, capsys):
     assert "time step collapsed below numerics.min_time_step" in message
     assert "particles 0 and 1" in message
     dt = float(re.search(rf"dt = ({NUMBER}) s", message)[1])
-    gap = float(re.search(rf"closest gap ({NUMBER}) m", message)[1])
+    gap = float(re.search(rf"limiting gap ({NUMBER}) m", message)[1])
     assert 0 < dt < 1e-4
     assert gap == pytest.approx(2e-8, rel=1e-6)  # the initial gap: it stops at the first step
     assert simulated_time(message) == 0.0

@@ -64,33 +64,44 @@ def cluster_geometry(b, x, y, r, singletons):
 
 @numba.njit(cache=True)
 def cluster_velocities(b, x, y, r, singletons):
-    """Rigid-body velocities from the per-particle forces r.fx, r.fy: V_c = F_c / zeta_c,
-    omega_c = T_c / xi_c, and each particle's velocity V_c + omega_c x rho_i (zero for
-    deposited clusters)."""
-    n, label, mobile = x.size, b.label, b.mobile
-    fx, fy, cfx, cfy, ctq, cx, cy, czeta = r.fx, r.fy, r.cfx, r.cfy, r.ctq, r.cx, r.cy, r.czeta
+    """Rigid-body rates from the per-particle forces r.fx, r.fy: net force F_c and torque
+    T_c of each cluster, and each particle's velocity (:func:`member_velocities`)."""
+    n, label = x.size, b.label
+    fx, fy, cfx, cfy, ctq, cx, cy = r.fx, r.fy, r.cfx, r.cfy, r.ctq, r.cx, r.cy
     if singletons:  # no lever arms: no torque
         for i in range(n):
             cfx[i] = fx[i]
             cfy[i] = fy[i]
             ctq[i] = 0.0
-            r.vx[i] = fx[i] / czeta[i] if mobile[i] else 0.0
-            r.vy[i] = fy[i] / czeta[i] if mobile[i] else 0.0
+    else:
+        for i in range(n):
+            cfx[i] = 0.0
+            cfy[i] = 0.0
+            ctq[i] = 0.0
+        for i in range(n):
+            c = label[i]
+            cfx[c] += fx[i]
+            cfy[c] += fy[i]
+            ctq[c] += (x[i] - cx[c]) * fy[i] - (y[i] - cy[c]) * fx[i]
+    member_velocities(b, x, y, r, cfx, cfy, ctq, r.vx, r.vy, singletons)
+
+
+@numba.njit(cache=True)
+def member_velocities(b, x, y, g, cfx, cfy, ctq, vx, vy, singletons):
+    """Each particle's velocity V_c + omega_c x rho_i, V_c = F_c / zeta_c and
+    omega_c = T_c / xi_c, with the drag geometry of g and the net force and torque
+    (cfx, cfy, ctq); zero for deposited clusters."""
+    label, mobile, cx, cy, czeta = b.label, b.mobile, g.cx, g.cy, g.czeta
+    if singletons:
+        for i in range(x.size):
+            vx[i] = cfx[i] / czeta[i] if mobile[i] else 0.0
+            vy[i] = cfy[i] / czeta[i] if mobile[i] else 0.0
         return
-    for i in range(n):
-        cfx[i] = 0.0
-        cfy[i] = 0.0
-        ctq[i] = 0.0
-    for i in range(n):
+    for i in range(x.size):
         c = label[i]
-        cfx[c] += fx[i]
-        cfy[c] += fy[i]
-        ctq[c] += (x[i] - cx[c]) * fy[i] - (y[i] - cy[c]) * fx[i]
-    for i in range(n):
-        c = label[i]
-        w = ctq[c] / r.cxi[c] if mobile[c] else 0.0
-        r.vx[i] = cfx[c] / czeta[c] - w * (y[i] - cy[c]) if mobile[c] else 0.0
-        r.vy[i] = cfy[c] / czeta[c] + w * (x[i] - cx[c]) if mobile[c] else 0.0
+        w = ctq[c] / g.cxi[c] if mobile[c] else 0.0
+        vx[i] = cfx[c] / czeta[c] - w * (y[i] - cy[c]) if mobile[c] else 0.0
+        vy[i] = cfy[c] / czeta[c] + w * (x[i] - cx[c]) if mobile[c] else 0.0
 
 
 @numba.njit(cache=True)

@@ -15,24 +15,32 @@ import numba
 import numpy as np
 
 from claysed.engine.bonds import apply_captures, deposit
-from claysed.engine.clusters import cluster_geometry, cluster_velocities, move_clusters
+from claysed.engine.clusters import cluster_geometry, cluster_velocities, member_velocities, move_clusters
 from claysed.engine.euler import euler_clusters, euler_singletons
-from claysed.engine.faults import (FAULT_BORN_PENETRATION, FAULT_STEP_COLLAPSE, FAULT_STEP_LIMIT, OK,
-                                   check_domain, check_finite, record)
+from claysed.engine.faults import (FAULT_BORN_PENETRATION, FAULT_STEP_COLLAPSE, FAULT_STEP_LIMIT, NO_PARTICLE, OK,
+                                   WALL_FLOOR, check_domain, check_finite, record)
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list
 from claysed.engine.pairs import pair_forces
-from claysed.engine.state import C_DISP_LIMITED, C_REBUILDS, C_STEPS, C_STIFF_LIMITED
+from claysed.engine.state import C_CORRECTOR_REJECTED, C_DISP_LIMITED, C_REBUILDS, C_STEPS, C_STIFF_LIMITED
 from claysed.engine.walls import enforce_walls, external_forces
+
+# The corrector's move may exceed the displacement bound by this factor (round-off: when
+# start and predicted velocities agree the two bounds are equal to the last bits).
+_CORRECTOR_SLACK = 1.0 + 1e-9
+# A rejected step is retried with at most this fraction of its dt, so retries end.
+_RETRY_SHRINK = 0.9
 
 
 @numba.njit(cache=True)
 def displacement_limit(b, x, y, nl, vx, vy, p):
     """Largest dt for which no listed pair closes by more than ``displacement_fraction``
     of its gap (normal approach, plus the second-order closing of a tangential slide
-    s, s^2 / 2(r_i + r_j)), and no mobile particle falls by more than that fraction of
-    its gap to the floor."""
+    s, s^2 / 2(r_i + r_j)) and, with bonding (a sticky floor), no mobile particle falls by
+    more than that fraction of its gap to the floor.  A hard floor (no bonding) is a
+    constraint like the walls and bounds nothing.  Returns (dt, i, j, gap) of the
+    limiting pair, j = faults.WALL_FLOOR for the floor."""
     frac, radius, label, start, idx = p.displacement_fraction, b.radius, b.label, nl.start, nl.idx
-    dt = np.inf
+    dt, li, lj, lgap = np.inf, NO_PARTICLE, NO_PARTICLE, np.inf
     for i in range(y.size):
         for t in range(start[i], start[i + 1]):
             j = idx[t]
@@ -45,49 +53,70 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
             ux, uy = dx / dist, dy / dist
             dvx, dvy = vx[j] - vx[i], vy[j] - vy[i]
             closing = -(dvx * ux + dvy * uy)
-            if closing > 0.0:
-                dt = min(dt, frac * g / closing)
             tx, ty = dvx + closing * ux, dvy + closing * uy
             slide = math.sqrt(tx * tx + ty * ty)
-            if slide > 0.0:
-                dt = min(dt, math.sqrt(2.0 * frac * g * (radius[i] + radius[j])) / slide)
-        if b.mobile[label[i]] and vy[i] < 0.0:
-            dt = min(dt, frac * max(y[i] - radius[i], 0.0) / (-vy[i]))
-    return dt
+            bound = min(frac * g / closing if closing > 0.0 else np.inf,
+                        math.sqrt(2.0 * frac * g * (radius[i] + radius[j])) / slide if slide > 0.0 else np.inf)
+            if bound < dt:
+                dt, li, lj, lgap = bound, i, j, g
+        if p.bonding and b.mobile[label[i]] and vy[i] < 0.0:
+            g = max(y[i] - radius[i], 0.0)
+            if frac * g / (-vy[i]) < dt:
+                dt, li, lj, lgap = frac * g / (-vy[i]), i, WALL_FLOOR, g
+    return dt, li, lj, lgap
 
 
 @numba.njit(cache=True)
-def choose_step(b, p, nl, r, rate, t, t_end, counters):
+def choose_step(b, p, nl, r, rate, closest, t, t_end, counters, fault):
     """The adaptive dt: the smallest of max_time_step, the time to t_end, the stiffness
-    bound stiffness_factor / rate and the displacement bound; counts which bound won."""
+    bound stiffness_factor / rate and the displacement bound; counts which bound won.
+    Fills the fault record with what limits the step: the displacement bound's pair (or
+    the floor), or for the stiffness bound the closest pair ``closest`` = (i, j, gap)."""
     dt = min(p.dt_max, t_end - t)
     dt_stiff = p.stiffness_factor / rate if rate > 0.0 else np.inf
-    dt_disp = displacement_limit(b, b.x, b.y, nl, r.vx, r.vy, p)
+    dt_disp, di, dj, dgap = displacement_limit(b, b.x, b.y, nl, r.vx, r.vy, p)
     if dt_stiff < dt and dt_stiff <= dt_disp:
         counters[C_STIFF_LIMITED] += 1
         dt = dt_stiff
+        record(fault, t, closest[0], closest[1], closest[2])
     elif dt_disp < dt:
         counters[C_DISP_LIMITED] += 1
         dt = dt_disp
+        record(fault, t, di, dj, dgap)
     return dt
 
 
 @numba.njit(cache=True)
 def _average_rates(b, r, q):
     """Heun's trapezoidal average of the start (r) and predicted (q) net force and angular
-    velocity of each cluster, into r."""
+    velocity of each cluster, into q (the torque as T = xi_start omega)."""
     for c in range(b.x.size):
         if b.label[c] == c:
-            r.cfx[c] = 0.5 * (r.cfx[c] + q.cfx[c])
-            r.cfy[c] = 0.5 * (r.cfy[c] + q.cfy[c])
-            r.ctq[c] = 0.5 * (r.ctq[c] / r.cxi[c] + q.ctq[c] / q.cxi[c]) * r.cxi[c]
+            q.cfx[c] = 0.5 * (r.cfx[c] + q.cfx[c])
+            q.cfy[c] = 0.5 * (r.cfy[c] + q.cfy[c])
+            q.ctq[c] = 0.5 * (r.ctq[c] / r.cxi[c] + q.ctq[c] / q.cxi[c]) * r.cxi[c]
+
+
+@numba.njit(cache=True)
+def _accept_rates(b, r, q):
+    for c in range(b.x.size):
+        if b.label[c] == c:
+            r.cfx[c] = q.cfx[c]
+            r.cfy[c] = q.cfy[c]
+            r.ctq[c] = q.ctq[c]
 
 
 @numba.njit(cache=True)
 def heun_step(b, p, w, nl, dt, singletons, bounds):
     """Heun (explicit trapezoidal) step of every cluster: an Euler predictor, forces again
     at the predicted positions, then one exact rigid move from the start with the averaged
-    V and omega.  w.rig holds the start's geometry and rates."""
+    V and omega.  w.rig holds the start's geometry and rates.
+
+    The corrector's move obeys the same displacement bound as the predictor's: if the
+    averaged velocities would close a pair (or fall to the floor) by more than
+    ``displacement_fraction`` of its gap in dt, nothing moves and the bound they allow is
+    returned for a retry.  Returns (inf when the step was taken, else that bound, and the
+    limiting i, j, gap as :func:`displacement_limit`)."""
     r, q, xp, yp = w.rig, w.rig_p, w.xp, w.yp
     xp[:] = b.x
     yp[:] = b.y
@@ -98,7 +127,13 @@ def heun_step(b, p, w, nl, dt, singletons, bounds):
     pair_forces(b, xp, yp, q.mobility, nl, p, q.fx, q.fy, nl.capture_p, bounds, True)
     cluster_velocities(b, xp, yp, q, singletons)
     _average_rates(b, r, q)
+    member_velocities(b, b.x, b.y, r, q.cfx, q.cfy, q.ctq, q.vx, q.vy, singletons)
+    dt_corrector, ci, cj, cgap = displacement_limit(b, b.x, b.y, nl, q.vx, q.vy, p)
+    if dt > dt_corrector * _CORRECTOR_SLACK:
+        return dt_corrector, ci, cj, cgap
+    _accept_rates(b, r, q)
     euler_clusters(b, p, r, w.push, dt, singletons)
+    return np.inf, ci, cj, cgap
 
 
 @numba.njit(cache=True)
@@ -114,13 +149,17 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
         dt = min(p.dt_fixed, t_end - t)
         euler_clusters(b, p, w.rig, w.push, dt, singletons)
         return dt, OK
-    dt = choose_step(b, p, nl, w.rig, rate, t, t_end, counters)
-    if dt < p.dt_min and t + dt < t_end:
-        record(fault, t, closest[0], closest[1], closest[2])
-        fault[4] = dt
-        return dt, FAULT_STEP_COLLAPSE
-    heun_step(b, p, w, nl, dt, singletons, bounds)
-    return dt, OK
+    dt = choose_step(b, p, nl, w.rig, rate, closest, t, t_end, counters, fault)
+    while True:
+        if dt < p.dt_min and t + dt < t_end:
+            fault[0], fault[4] = t, dt
+            return dt, FAULT_STEP_COLLAPSE
+        dt_corrector, ci, cj, cgap = heun_step(b, p, w, nl, dt, singletons, bounds)
+        if dt_corrector == np.inf:
+            return dt, OK
+        counters[C_CORRECTOR_REJECTED] += 1
+        record(fault, t, ci, cj, cgap)
+        dt = min(dt_corrector, _RETRY_SHRINK * dt)
 
 
 @numba.njit(cache=True)

@@ -99,14 +99,22 @@ _FAULTS = {
 }
 
 
+def _who(i: float, j: float) -> str:
+    """The parties of a fault record: particles, a particle and the floor, or nobody."""
+    i, j = int(i), int(j)
+    if j == faults.WALL_FLOOR:
+        return f"particle {i} and the floor"
+    if j >= 0:
+        return f"particles {i} and {j}"
+    return f"particle {i}" if i >= 0 else "no particle pair or wall limits the step"
+
+
 def _raise_fault(status: int, fault: np.ndarray) -> None:
     t, i, j, value, dt = fault
     what = _FAULTS.get(status, f"fault {status}")
-    parts = [f"simulation stopped at t = {t:.6g} s: {what}", f"particle {int(i)}"]
-    if j >= 0:
-        parts[-1] = f"particles {int(i)} and {int(j)}"
+    parts = [f"simulation stopped at t = {t:.6g} s: {what}", _who(i, j)]
     if status == faults.FAULT_STEP_COLLAPSE:
-        parts.append(f"dt = {dt:.3g} s, closest gap {value:.3g} m")
+        parts.append(f"dt = {dt:.3g} s, limiting gap {value:.3g} m")
     elif status == faults.FAULT_BORN_PENETRATION:
         parts.append(f"gap = {value:.4g} m")
     elif status == faults.FAULT_LEFT_DOMAIN:  # above 100 box heights, or a non-finite position
