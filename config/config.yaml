@@ -107,6 +107,8 @@ simulation:
     # "relative permittivity left out of the prefactor" reading of the paper
     # (docs/physics-notes.md section 2); label any such run as that hypothesis.
     double_layer_prefactor_scale: 1.0
+    # Brownian motion (docs/engine.md, "Brownian mode"); false is the paper's model.
+    brownian: false
   particles:
     # 700 particles as in the paper.  Fewer run faster but give fewer aggregates per run.
     num_particles: 700
@@ -168,6 +170,10 @@ simulation:
     # bonding switched off.  Leave as they are for the study.
     fixed_time_step: null
     bonding: true
+    # Brownian mode only: the fixed step, and the gap below which the barrier and the
+    # primary minimum are crossed by splitting probabilities (null: automatic).
+    brownian_time_step: 1.0e-5
+    brownian_inner_gap: null
 
 # The grid of conditions.  mode "paper": the paper's two one-parameter sweeps below (a
 # point in both is run once).  mode "cross": every ionic strength with every potential.

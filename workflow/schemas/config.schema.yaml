@@ -159,6 +159,7 @@ properties:
           born_gap: {description: "gap below which the Born wall acts [m]", type: number, exclusiveMinimum: 0, maximum: 1.0e-8, default: 6.0e-10}
           born_stiffness: {description: "Born wall stiffness [N m-1]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 100.0}
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}
+          brownian: {description: "Brownian motion of every mobile cluster at the temperature (docs/engine.md)", type: boolean, default: false}
         additionalProperties: false
       particles:
         type: object
@@ -201,6 +202,8 @@ properties:
           checkpoint_interval: {description: "wall time between checkpoints [s]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 300.0}
           fixed_time_step: {description: "fixed explicit step [s] (diagnostic); null = adaptive", type: [number, "null"], exclusiveMinimum: 0, maximum: 1000, default: null}
           bonding: {description: "bonds and deposition on (false: diagnostic only)", type: boolean, default: true}
+          brownian_time_step: {description: "fixed Euler-Maruyama step in Brownian mode [s]", type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-5}
+          brownian_inner_gap: {description: "gap below which Brownian mode resolves the barrier by splitting probabilities [m]; null = automatic", type: [number, "null"], exclusiveMinimum: 0, maximum: 1.0e-6, default: null}
         additionalProperties: false
     additionalProperties: false
   sweeps:

@@ -43,6 +43,9 @@ class Physics:
     # Multiplies the double-layer prefactor only (not kappa). 1 is physics; the
     # "omitted relative permittivity" hypothesis about the original code is 1/78.36.
     double_layer_prefactor_scale: float = 1.0
+    # Brownian motion of every mobile cluster at `temperature` (docs/engine.md, "Brownian
+    # mode"). False: the paper's deterministic model.
+    brownian: bool = False
 
 
 @dataclass(frozen=True)
@@ -83,6 +86,11 @@ class Numerics:
     # Benchmark/diagnostic modes (not for production runs; see docs/engine.md):
     fixed_time_step: float | None = None  # s; set: plain explicit Euler, no adaptivity
     bonding: bool = True  # False: no bonds or deposition; the floor is a Born-type wall
+    # Brownian mode (physics.brownian: true):
+    brownian_time_step: float = 1e-5  # s, the fixed Euler-Maruyama step
+    # m, the inner gap below which the barrier and the primary minimum are resolved by the
+    # splitting probability, not by the step; None: the smallest gap the step resolves
+    brownian_inner_gap: float | None = None
 
 
 @dataclass(frozen=True)
@@ -143,6 +151,8 @@ _RANGES: dict[str, tuple[float, float, bool]] = {
     "numerics.max_born_penetration": (0.0, 1e-8, False),
     "numerics.checkpoint_interval": (0.0, 1e6, False),
     "numerics.fixed_time_step": (0.0, 1e3, False),
+    "numerics.brownian_time_step": (0.0, 1e-2, False),
+    "numerics.brownian_inner_gap": (0.0, 1e-6, False),
 }
 
 _CHOICES: dict[str, tuple[str, ...]] = {
@@ -218,7 +228,7 @@ def _check_section(name: str, cls: type, raw: Any) -> Any:
                 raise ConfigError(f"{full} = {value!r} is not one of {', '.join(_CHOICES[full])}")
         elif full in _RANGES:
             value = _check_float(full, value)
-        elif key == "bonding":
+        elif key in ("bonding", "brownian"):
             if not isinstance(value, bool):
                 raise ConfigError(f"{full} must be true or false, got {value!r}")
         elif key == "num_particles":
@@ -300,3 +310,14 @@ def _check_consistency(config: RunConfig) -> None:
             f"numerics.capture_gap = {n.capture_gap:g} m must be smaller than "
             f"numerics.interaction_cutoff = {n.interaction_cutoff:g} m"
         )
+    if config.physics.brownian:
+        if config.physics.van_der_waals_model == "paper_eq2":
+            raise ConfigError("physics.van_der_waals_model = 'paper_eq2' has no energy (the printed Eq. 2 is not the "
+                              "gradient of any potential); physics.brownian: true needs the pair energy for its "
+                              "barrier crossings: use 'hamaker'")
+        if n.fixed_time_step is not None:
+            raise ConfigError("numerics.fixed_time_step is the deterministic diagnostic mode; with physics.brownian: "
+                              "true set numerics.brownian_time_step instead")
+        if n.brownian_time_step > n.frame_interval:
+            raise ConfigError(f"numerics.brownian_time_step = {n.brownian_time_step:g} s exceeds "
+                              f"numerics.frame_interval = {n.frame_interval:g} s")

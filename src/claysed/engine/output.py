@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from claysed import __version__, quantities
-from claysed.engine.run import METHOD, Trajectory
+from claysed.engine.run import BROWNIAN_METHOD, METHOD, Trajectory
 
 # The CF version the trajectory follows; tests/test_reliability_output.py checks each file
 # written against this version's suite of the IOOS compliance-checker.
@@ -46,6 +46,7 @@ _PARAMETER_UNITS = {
     "numerics.interaction_cutoff": "m", "numerics.neighbour_skin": "m", "numerics.stiffness_factor": "1", "numerics.secondary_bond_rate": "s-1",
     "numerics.displacement_fraction": "1", "numerics.max_time_step": "s", "numerics.min_time_step": "s",
     "numerics.max_born_penetration": "m", "numerics.checkpoint_interval": "s", "numerics.fixed_time_step": "s", "numerics.bonding": "1",
+    "physics.brownian": "1", "numerics.brownian_time_step": "s", "numerics.brownian_inner_gap": "m",
 }
 
 
@@ -77,7 +78,7 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
         "source": f"claysed {__version__}",
         "history": f"{datetime.now(timezone.utc).strftime('%Y-%m-%dT%H:%M:%SZ')} claysed {__version__} simulate",
         "claysed_version": __version__,
-        "method": METHOD,
+        "method": BROWNIAN_METHOD if cfg.physics.brownian else METHOD,
         "seed": cfg.seed,
         "box_width": traj.initial.box_width,
         "box_height": traj.initial.box_height,
@@ -89,11 +90,13 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
         "debye_length": traj.debye_length,
         "wall_time": traj.wall_time,
     }
+    if cfg.physics.brownian:
+        attrs["brownian_inner_gap_used"] = traj.inner_gap
     attrs.update({f"counter.{k}": v for k, v in traj.counters.items()})
     attrs.update(cfg.flat_attributes())
     attrs["units"] = "; ".join(f"{k}: {u}" for k, u in _PARAMETER_UNITS.items()) + (
         "; box_width: m; box_height: m; ionic_strength: mol/L; surface_potential: V; solid_density: kg m-3;"
-        " water_density: kg m-3; debye_length: m; wall_time: s")
+        " water_density: kg m-3; debye_length: m; wall_time: s; brownian_inner_gap_used: m")
     ds.attrs.update(attrs)
     return ds
 

@@ -30,7 +30,8 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
     the pair's capture code in capture[t].  Returns (largest relaxation rate, captures,
     smallest gap, its pair index or -1)."""
     radius, psi, label, start, idx, pfx, pfy = b.radius, b.psi, b.label, nl.start, nl.idx, nl.pfx, nl.pfy
-    need_slope = p.bonding or p.dt_fixed == 0.0  # fixed-step mode without bonding: no step control to feed
+    # no step control to feed: fixed-step mode without bonding, and Brownian mode
+    need_slope = not p.brownian and (p.bonding or p.dt_fixed == 0.0)
     max_rate, num_capture, min_gap, min_t = 0.0, 0, np.inf, -1
     for i in range(lo, hi):
         for t in range(start[i], start[i + 1]):
@@ -52,6 +53,8 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
                 continue
             if gap < min_gap:
                 min_gap, min_t = gap, t
+            if gap < p.inner_gap:  # Brownian mode: the inner zone is crossed by claysed.engine.barrier
+                continue
             f = net_pair_force(gap, radius[i], radius[j], psi[i], psi[j], p)
             # f > 0 repels: pushes j away from i along the line of centres
             f_over_dist = f / dist

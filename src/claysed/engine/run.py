@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 from claysed import electrolyte
-from claysed.engine import faults, heun, pairs
+from claysed.engine import barrier, brownian, faults, heun, pairs
 from claysed.engine import state as engine_state
 from claysed.engine.config import RunConfig
 from claysed.engine.initial import InitialState, check_initial_state, make_initial_state
@@ -33,6 +33,7 @@ from claysed.errors import ConfigError, SimulationError
 log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
+BROWNIAN_METHOD = "brownian-rigid-clusters-splitting-probability"
 CHECKPOINT_VERSION = 1
 # Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
 # a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
@@ -63,11 +64,18 @@ class Trajectory:
     counters: dict[str, int]
     debye_length: float  # m
     wall_time: float  # s
+    inner_gap: float = math.nan  # m, Brownian mode's inner gap (NaN: deterministic)
 
 
-def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_time):
-    """The kernels' records (state.Params, state.Bodies, state.Work) and the Debye length."""
+def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_time, thermal_energy_scale=1.0):
+    """The kernels' records (state.Params, state.Bodies, state.Work) and the Debye length.
+    In Brownian mode this chooses and checks the inner gap (:func:`barrier.inner_gap`)."""
     params = engine_state.make_params(config, state.box_width, state.box_height)
+    if config.physics.brownian:
+        params = params._replace(kT=params.kT * thermal_energy_scale)
+        h_q = barrier.inner_gap(config, state.radius, state.surface_potential, params)
+        params = engine_state.make_params(config, state.box_width, state.box_height, inner_gap=h_q)
+        params = params._replace(kT=params.kT * thermal_energy_scale)
     bodies = engine_state.make_bodies(config, state, x, y, label, mobile, bond_time)
     ph = config.physics
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
@@ -178,7 +186,7 @@ def _read_checkpoint(path: Path, digest: str):
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
              progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
-             threads: int = 1) -> Trajectory:
+             threads: int = 1, thermal_energy_scale: float = 1.0) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -198,6 +206,10 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         Default 1: on a machine whose cores are busy with other jobs (parallel Snakemake
         jobs), a thread that waits for a core stalls every parallel region, and 2 threads
         then run several times slower than 1.
+    thermal_energy_scale : float
+        Brownian mode only, for tests of the zero-temperature limit: multiplies kT in the
+        noise and in the barrier's splitting probabilities (the temperature itself, which
+        also sets the Debye length, is refused outside 273-373 K).  1 is physics.
     """
     started = wallclock.perf_counter()
     state = make_initial_state(config)
@@ -230,7 +242,8 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     else:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
-    params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time)
+    params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time, thermal_energy_scale)
+    integrator = brownian.advance if config.physics.brownian else heun.advance
     fault = np.zeros(5)
     bounds = force_chunks(n, threads)
     bar = _Progress(float(times[-1]), progress)
@@ -238,7 +251,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     last_checkpoint = wallclock.perf_counter()
     try:
         for k in range(first + 1, times.size):
-            status, _ = heun.advance(bodies, params, work, float(times[k - 1]), float(times[k]),
+            status, _ = integrator(bodies, params, work, float(times[k - 1]), float(times[k]),
                                      max_steps_per_frame, counters, fault, bounds)
             if status != faults.OK:
                 _raise_fault(status, fault)
@@ -256,4 +269,4 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         checkpoint.unlink()
     names = engine_state.COUNTER_NAMES
     return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
-                      wallclock.perf_counter() - started)
+                      wallclock.perf_counter() - started, params.inner_gap if config.physics.brownian else math.nan)

@@ -49,6 +49,12 @@ class Params(NamedTuple):
     bonding: bool  # bonds and deposition (else no bonds and a hard floor)
     dl_model: int  # claysed.forces.kernels double-layer model code
     vdw_model: int  # claysed.forces.kernels van der Waals model code
+    brownian: bool  # Brownian mode (claysed.engine.brownian)
+    kT: float  # J, thermal energy
+    seed: int  # key of the counter-based random numbers
+    dt_brownian: float  # s, the Euler-Maruyama step
+    inner_gap: float  # m, pairs closer than this feel no explicit force (-inf: deterministic)
+    release_gap: float  # m, where a pair that escaped the inner zone is put
 
 
 class Bodies(NamedTuple):
@@ -91,13 +97,15 @@ def new_rigid(n: int) -> Rigid:
 
 # counters (int64 array) accumulated by the integrators
 C_STEPS, C_REBUILDS, C_PRIMARY, C_DEPOSITIONS, C_SECONDARY, C_STIFF_LIMITED, C_DISP_LIMITED = range(7)
-C_CORRECTOR_REJECTED = 7
+C_CORRECTOR_REJECTED, C_BARRIER_ESCAPES, C_BARRIER_CAPTURES = 7, 8, 9
 COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
-                 "steps_stiffness_limited", "steps_displacement_limited", "corrector_rejections")
+                 "steps_stiffness_limited", "steps_displacement_limited", "corrector_rejections",
+                 "barrier_escapes", "barrier_captures")
 NUM_COUNTERS = len(COUNTER_NAMES)
 
-def make_params(config, box_width: float, box_height: float) -> Params:
-    """The kernels' constants from a validated RunConfig and the box of its initial state."""
+def make_params(config, box_width: float, box_height: float, inner_gap: float = -math.inf) -> Params:
+    """The kernels' constants from a validated RunConfig, the box of its initial state and,
+    in Brownian mode, the inner gap (:func:`claysed.engine.barrier.inner_gap`)."""
     ph, nu, dom = config.physics, config.numerics, config.domain
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
     return Params(
@@ -124,6 +132,12 @@ def make_params(config, box_width: float, box_height: float) -> Params:
         bonding=bool(nu.bonding),
         dl_model=int(forces.model_code("double_layer", ph.double_layer_model)),
         vdw_model=int(forces.model_code("van_der_waals", ph.van_der_waals_model)),
+        brownian=bool(ph.brownian),
+        kT=constants.BOLTZMANN * ph.temperature,
+        seed=int(config.seed),
+        dt_brownian=float(nu.brownian_time_step),
+        inner_gap=float(inner_gap),
+        release_gap=2.0 * float(inner_gap) if math.isfinite(inner_gap) else -math.inf,
     )
 
 

@@ -20,28 +20,29 @@ def external_forces(b, fx, fy):
 
 
 @numba.njit(cache=True)
-def _singleton_walls(b, x, y, p, side, floor, top):
+def _singleton_walls(b, x, y, p, side, floor, top, factor):
     radius, box_w, box_h = b.radius, p.box_w, p.box_h
     for i in range(x.size):
         if b.mobile[i]:
             if side:
-                x[i] += max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0)
+                x[i] += factor * (max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0))
             if floor or top:
                 low = max(radius[i] - y[i], 0.0) if floor else 0.0
                 high = max(y[i] + radius[i] - box_h, 0.0) if top else 0.0
-                y[i] += low - high
+                y[i] += factor * (low - high)
 
 
 @numba.njit(cache=True)
-def enforce_walls(b, x, y, p, push, singletons):
-    """Translate every mobile cluster (members at x, y) that crossed a wall back onto it.
-    ``push`` (float64[4 n]) is work space: per cluster the largest overlap with the left,
-    right, floor and top wall."""
+def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
+    """Translate every mobile cluster (members at x, y) that crossed a wall back onto it
+    (``factor`` 1) or mirror it about the wall (``factor`` 2: the reflecting boundary of
+    Brownian motion).  ``push`` (float64[4 n]) is work space: per cluster the largest
+    overlap with the left, right, floor and top wall."""
     side, top, floor = not p.periodic, p.top_wall, not p.bonding
     if not (side or top or floor):
         return
     if singletons:
-        _singleton_walls(b, x, y, p, side, floor, top)
+        _singleton_walls(b, x, y, p, side, floor, top, factor)
         return
     n, label, radius = x.size, b.label, b.radius
     for i in range(4 * n):
@@ -58,5 +59,5 @@ def enforce_walls(b, x, y, p, push, singletons):
     for i in range(n):
         c = label[i]
         if b.mobile[c]:
-            x[i] += push[4 * c] - push[4 * c + 1]
-            y[i] += push[4 * c + 2] - push[4 * c + 3]
+            x[i] += factor * (push[4 * c] - push[4 * c + 1])
+            y[i] += factor * (push[4 * c + 2] - push[4 * c + 3])

@@ -1,0 +1,153 @@
+"""Crossing the barrier in Brownian mode: the splitting probability of the radial problem.
+
+Below the inner gap h_q the pair potential (barrier, primary minimum) varies over
+angstroms to nanometres, far below what a Brownian step resolves.  A pair whose gap falls
+below h_q in a step has, at that moment, first reached h_q (the step's own end point
+inside is not trusted: its force was not resolved).  From h_q the radial coordinate r of
+the pair diffuses in its potential U with relative diffusivity D along the line of
+centres, and by the strong Markov property its fate is the splitting probability of the
+1-D Smoluchowski problem (docs/engine.md, "Brownian mode"; ../shared/BROWNIAN.md section 2)
+
+    P_capture = int_{h_q}^{h_out} g dh / int_{h_a}^{h_out} g dh,
+    g(h) = exp(U(h)/kT) / (r^(n-1) D),  r = r_i + r_j + h,  n = 2 (motion in a plane),
+
+of reaching the capture gap h_a (the primary minimum) before the release gap h_out.  A
+captured pair falls into its primary minimum and bonds; an escaped one is put at h_out.
+D is constant (free draining) and cancels.  Exact when the step resolves the motion
+outside h_q and the excursion inside is short against the step (no well inside h_q:
+:func:`check_inner_zone` refuses a run otherwise).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from claysed.engine.laws import net_pair_energy, net_pair_force
+
+_NODES = 192  # quadrature nodes per segment ([h_a, h_q] and [h_q, h_out]), geometric
+
+
+@numba.njit(cache=True)
+def _log_integral(lo, hi, rsum, r1, r2, psi1, psi2, p, shift):
+    """log of int_lo^hi exp(U/kT - shift) / (rsum + h) dh by the trapezoid rule on a
+    geometric grid (dense where U varies fastest, near contact)."""
+    ratio = (hi / lo) ** (1.0 / (_NODES - 1))
+    total, h_prev, f_prev = 0.0, lo, 0.0
+    for k in range(_NODES):
+        h = lo * ratio**k if k < _NODES - 1 else hi
+        f = math.exp(net_pair_energy(h, r1, r2, psi1, psi2, p) / p.kT - shift) / (rsum + h)
+        if k > 0:
+            total += 0.5 * (f + f_prev) * (h - h_prev)
+        h_prev, f_prev = h, f
+    return math.log(total) if total > 0.0 else -np.inf
+
+
+@numba.njit(cache=True)
+def _max_exponent(lo, hi, r1, r2, psi1, psi2, p):
+    """Largest U/kT on the nodes of [lo, hi] (the shift that keeps exp() finite)."""
+    ratio = (hi / lo) ** (1.0 / (_NODES - 1))
+    m = -np.inf
+    for k in range(_NODES):
+        m = max(m, net_pair_energy(lo * ratio**k, r1, r2, psi1, psi2, p) / p.kT)
+    return m
+
+
+@numba.njit(cache=True)
+def capture_probability(r1, r2, psi1, psi2, h_a, h_q, h_out, p):
+    """Splitting probability of reaching gap h_a before h_out from h_q (h_a < h_q < h_out,
+    m) for spheres of radii r1, r2 in the run's potential, in a plane (n = 2)."""
+    shift = max(_max_exponent(h_a, h_q, r1, r2, psi1, psi2, p), _max_exponent(h_q, h_out, r1, r2, psi1, psi2, p))
+    inner = _log_integral(h_a, h_q, r1 + r2, r1, r2, psi1, psi2, p, shift)
+    outer = _log_integral(h_q, h_out, r1 + r2, r1, r2, psi1, psi2, p, shift)
+    if outer == -np.inf:
+        return 0.0
+    return 1.0 / (1.0 + math.exp(inner - outer))
+
+
+# ----------------------------------------------------------------------------------------
+# Setup (plain Python around two small kernels): the inner gap, and the method's limits.
+
+_CLASS_DIAMETERS = 6  # pair classes: geometric grid of diameters over the run's size range
+_GAP_NODES = 400
+WELL_DEPTH_KT = 1.0  # a well inside the inner zone deeper than this is refused
+
+
+@numba.njit(cache=True)
+def _profile(gaps, r1, r2, psi1, psi2, mobility, p):
+    """(relaxation rate |dF/dgap| mobility in 1/s, U/kT) of a pair at each gap."""
+    rate, energy = np.empty(gaps.size), np.empty(gaps.size)
+    for k in range(gaps.size):
+        h = 1e-3 * gaps[k]
+        slope = (net_pair_force(gaps[k] + h, r1, r2, psi1, psi2, p)
+                 - net_pair_force(gaps[k] - h, r1, r2, psi1, psi2, p)) / (2.0 * h)
+        rate[k] = abs(slope) * mobility
+        energy[k] = net_pair_energy(gaps[k], r1, r2, psi1, psi2, p) / p.kT
+    return rate, energy
+
+
+def _pair_classes(radius: np.ndarray, psi: np.ndarray):
+    """Representative (r1, r2, psi1, psi2) of the pairs a run can hold."""
+    lo, hi = float(radius.min()), float(radius.max())
+    grid = np.unique(np.geomspace(lo, hi, _CLASS_DIAMETERS)) if hi > lo else np.array([lo])
+    psis = np.unique([float(psi.min()), float(psi.max())])
+    return [(a, b, p1, p2) for k, a in enumerate(grid) for b in grid[k:] for p1 in psis for p2 in psis if p1 <= p2]
+
+
+def _well_inside(energy: np.ndarray) -> float:
+    """Depth (kT) of the deepest interior minimum of energy that has higher ground on
+    both sides (0 if none)."""
+    depth = 0.0
+    for k in range(1, energy.size - 1):
+        if energy[k] < energy[k - 1] and energy[k] <= energy[k + 1]:
+            depth = max(depth, min(energy[:k].max(), energy[k + 1:].max()) - energy[k])
+    return depth
+
+
+def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
+    """The inner gap h_q (m) of a Brownian run, checked against the method's limits.
+
+    Automatic (``numerics.brownian_inner_gap`` null): the smallest gap outside which every
+    pair class relaxes slower than ``stiffness_factor / brownian_time_step``, i.e. the step
+    resolves the pair force there, and at least 1.25 capture gaps.  A given value is
+    checked the same way.  Refused (ConfigError naming the key) when the step cannot
+    resolve the forces outside h_q, when the release gap 2 h_q reaches the interaction
+    cutoff, or when a well deeper than WELL_DEPTH_KT lies inside the zone (its trapping
+    time is not short against the step: reversible bonds there are not implemented)."""
+    from claysed import forces
+    from claysed.errors import ConfigError
+
+    nu = config.numerics
+    dt, bound = nu.brownian_time_step, nu.stiffness_factor
+    gaps = np.geomspace(1.25 * nu.capture_gap, nu.interaction_cutoff, _GAP_NODES)
+    need = gaps[0]
+    for r1, r2, psi1, psi2 in _pair_classes(radius, psi):
+        mobility = float(1 / forces.stokes_drag_coefficient(2 * r1, config.physics.viscosity)
+                         + 1 / forces.stokes_drag_coefficient(2 * r2, config.physics.viscosity))
+        rate, _ = _profile(gaps, r1, r2, psi1, psi2, mobility, p)
+        stiff = np.nonzero(rate * dt > bound)[0]
+        if stiff.size:
+            need = max(need, gaps[min(stiff[-1] + 1, gaps.size - 1)])
+    h_q = need if nu.brownian_inner_gap is None else nu.brownian_inner_gap
+    key = "numerics.brownian_inner_gap" if nu.brownian_inner_gap is not None else "numerics.brownian_time_step"
+    if h_q < need:
+        raise ConfigError(f"numerics.brownian_inner_gap = {h_q:g} m is too small for numerics.brownian_time_step = "
+                          f"{dt:g} s: pair forces outside it relax faster than stiffness_factor / dt; "
+                          f"use at least {need:.3g} m, or a shorter step")
+    if 2 * h_q >= nu.interaction_cutoff or h_q <= nu.capture_gap:
+        raise ConfigError(f"{key}: the inner gap {h_q:.3g} m must lie between numerics.capture_gap = "
+                          f"{nu.capture_gap:g} m and half numerics.interaction_cutoff = {nu.interaction_cutoff:g} m; "
+                          "use a shorter numerics.brownian_time_step")
+    zone = np.geomspace(nu.capture_gap, h_q, _GAP_NODES)
+    for r1, r2, psi1, psi2 in _pair_classes(radius, psi):
+        _, energy = _profile(zone, r1, r2, psi1, psi2, 1.0, p)
+        depth = _well_inside(energy)
+        if depth > WELL_DEPTH_KT:
+            raise ConfigError(
+                f"{key}: a {depth:.1f} kT potential well of a {2 * r1 * 1e6:.3g}/{2 * r2 * 1e6:.3g} um pair lies "
+                f"inside the inner gap {h_q:.3g} m, where Brownian mode crosses by splitting probabilities; "
+                "a well there needs reversible bonds, not implemented yet: use a shorter "
+                "numerics.brownian_time_step (smaller inner gap) or physics.brownian: false")
+    return float(h_q)

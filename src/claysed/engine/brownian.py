@@ -1,0 +1,169 @@
+"""The Brownian integrator: overdamped Euler-Maruyama of rigid clusters at temperature T.
+
+Each mobile cluster c moves, in a step dt, by
+
+    dr = F_c dt / zeta_c + sqrt(2 kT dt / zeta_c) (N1, N2),
+    dtheta = T_c dt / xi_c + sqrt(2 kT dt / xi_c) N3,
+
+about its drag centre, with the same free-draining drags zeta_c, xi_c as the deterministic
+motion (fluctuation-dissipation; about the drag centre translation and rotation decouple).
+The normals are Philox draws keyed by (seed, step, cluster label), so a trajectory is the
+same for any thread count and across checkpoint/resume.  Walls and a hard floor reflect.
+Pair forces act outside the inner gap; a pair that falls inside it is captured into its
+primary minimum or released at the release gap by the splitting probability
+(:mod:`claysed.engine.barrier`).  There is no secondary-bond rule: forces alone hold a pair
+in a secondary well.  docs/engine.md, "Brownian mode", derives the method and its limits.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+
+from claysed.engine.barrier import capture_probability
+from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
+from claysed.engine.clusters import close_to_gap, cluster_geometry, cluster_velocities, merge_clusters
+from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
+from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list
+from claysed.engine.pairs import pair_forces
+from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, normals4, uniforms4
+from claysed.engine.state import C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS
+from claysed.engine.walls import enforce_walls, external_forces
+
+
+@numba.njit(cache=True)
+def _cluster_kicks(b, p, r, q, dt, step):
+    """Per mobile cluster root c: translation (q.cfx, q.cfy, m) and rotation q.ctq (rad)
+    of one Euler-Maruyama step from the net force and torque in r."""
+    for c in range(b.x.size):
+        if b.label[c] != c or not b.mobile[c]:
+            continue
+        n1, n2, n3, _ = normals4(p.seed, step, c, STREAM_MOTION)
+        s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
+        q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
+        q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
+        q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
+
+
+@numba.njit(cache=True)
+def brownian_move(b, p, w, dt, step, singletons):
+    """Move every mobile cluster rigidly by its kick (a sphere's own turn moves nothing),
+    then reflect the clusters that crossed a wall."""
+    r, q = w.rig, w.rig_p
+    _cluster_kicks(b, p, r, q, dt, step)
+    for i in range(b.x.size):
+        c = b.label[i]
+        if not b.mobile[c]:
+            continue
+        if singletons:
+            b.x[i] += q.cfx[c]
+            b.y[i] += q.cfy[c]
+            continue
+        ct, st = math.cos(q.ctq[c]), math.sin(q.ctq[c])
+        rx, ry = b.x[i] - r.cx[c], b.y[i] - r.cy[c]
+        b.x[i] = r.cx[c] + q.cfx[c] + ct * rx - st * ry
+        b.y[i] = r.cy[c] + q.cfy[c] + st * rx + ct * ry
+    enforce_walls(b, b.x, b.y, p, w.push, singletons, 2.0)
+
+
+@numba.njit(cache=True)
+def _gap(b, i, j, p):
+    dx = min_image(b.x[j] - b.x[i], p.box_w, p.periodic)
+    dy = b.y[j] - b.y[i]
+    return math.sqrt(dx * dx + dy * dy) - b.radius[i] - b.radius[j]
+
+
+@numba.njit(cache=True)
+def _capture(b, p, i, j, t, counters, fault):
+    """Put the pair in its primary minimum and bond it; FAULT_BORN_PENETRATION if the
+    Born wall cannot hold it."""
+    target = primary_minimum_gap(p.capture_gap, b.radius[i], b.radius[j], b.psi[i], b.psi[j], p)
+    if target < 0.0:
+        record(fault, t, i, j, p.born_gap - p.max_penetration)
+        return FAULT_BORN_PENETRATION
+    close_to_gap(b, i, j, target, p)
+    counters[C_PRIMARY] += 1
+    counters[C_BARRIER_CAPTURES] += 1
+    _mark_bonded(b, i, j, t)
+    merge_clusters(b, i, j, p)
+    return OK
+
+
+@numba.njit(cache=True)
+def barrier_decisions(b, p, nl, t, step, counters, fault):
+    """Every listed pair of two clusters (not both deposited) that ended the step inside
+    the inner gap: captured with the splitting probability (bonding mode), else put at the
+    release gap.  Pairs are taken in list order.  Returns (status, any capture)."""
+    captured = False
+    for i in range(b.x.size):
+        for k in range(nl.start[i], nl.start[i + 1]):
+            j = nl.idx[k]
+            if b.label[i] == b.label[j] or not (b.mobile[b.label[i]] or b.mobile[b.label[j]]):
+                continue
+            if _gap(b, i, j, p) >= p.inner_gap:
+                continue
+            prob = 0.0
+            if p.bonding:
+                prob = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap,
+                                           p.inner_gap, p.release_gap, p)
+            if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
+                status = _capture(b, p, i, j, t, counters, fault)
+                if status != OK:
+                    return status, captured
+                captured = True
+            else:
+                close_to_gap(b, i, j, p.release_gap, p)
+                counters[C_BARRIER_ESCAPES] += 1
+    return OK, captured
+
+
+@numba.njit(cache=True)
+def _singletons(label):
+    for i in range(label.size):
+        if label[i] != i:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
+    """Integrate bodies ``b`` from ``t`` to ``t_end`` (s) with Brownian motion, or until a
+    fault or ``max_steps`` steps; arguments as :func:`claysed.engine.heun.advance`.
+    The step index of the random numbers is counters[C_STEPS], carried by checkpoints."""
+    r, half_skin_sq = w.rig, (0.5 * p.skin) ** 2
+    singletons = _singletons(b.label)
+    nl = neighbour_list(b, p)
+    counters[C_REBUILDS] += 1
+    steps, stale = 0, False
+    while True:
+        if steps >= max_steps:
+            return FAULT_STEP_LIMIT, t
+        if stale or max_displacement_sq(b.x, b.y, nl.x_ref, nl.y_ref) > half_skin_sq:
+            nl, stale = neighbour_list(b, p), False
+            counters[C_REBUILDS] += 1
+        cluster_geometry(b, b.x, b.y, r, singletons)
+        if deposit(b, p, counters):
+            continue
+        if t >= t_end:
+            return OK, t
+        external_forces(b, r.fx, r.fy)
+        pair_forces(b, b.x, b.y, r.mobility, nl, p, r.fx, r.fy, nl.capture, bounds, True)
+        status = check_finite(r.fx, r.fy, t, fault)
+        if status != OK:
+            return status, t
+        cluster_velocities(b, b.x, b.y, r, singletons)
+        dt = p.dt_brownian if t_end - t > 1.000001 * p.dt_brownian else t_end - t
+        step = counters[C_STEPS]
+        brownian_move(b, p, w, dt, step, singletons)
+        t = t + dt if dt < t_end - t else t_end
+        steps += 1
+        counters[C_STEPS] += 1
+        status, captured = barrier_decisions(b, p, nl, t, step, counters, fault)
+        if status != OK:
+            return status, t
+        if captured:
+            singletons, stale = False, True
+        status = check_domain(b.x, b.y, p.box_h, t, fault)
+        if status != OK:
+            return status, t

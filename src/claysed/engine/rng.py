@@ -1,0 +1,73 @@
+"""Counter-based random numbers: Philox4x64-10 (Salmon et al. 2011, Random123).
+
+A draw is a pure function of (key, counter): the Brownian integrator keys it by the run's
+seed and counts (step, cluster label, purpose), so any chunking, thread count or
+checkpoint/resume draws the same numbers.  The block function is bit-for-bit
+``numpy.random.Philox`` (tests/test_engine_rng.py); normals come from Box-Muller on
+53-bit uniforms in (0, 1).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+_M0 = np.uint64(0xD2E7470EE14C6C93)
+_M1 = np.uint64(0xCA5A826395121157)
+_W0 = np.uint64(0x9E3779B97F4A7C15)
+_W1 = np.uint64(0xBB67AE8584CAA73B)
+_LOW32 = np.uint64(0xFFFFFFFF)
+_S32 = np.uint64(32)
+_S11 = np.uint64(11)
+
+# purposes: the third counter word, so that different uses never share a block
+STREAM_MOTION = 0  # translational and rotational noise of a cluster
+STREAM_DECISION = 1  # the uniforms of a pair's barrier decision
+
+
+@numba.njit(cache=True)
+def _mulhilo(a, b):
+    """(high, low) 64-bit words of the 128-bit product a * b (uint64)."""
+    a0, a1 = a & _LOW32, a >> _S32
+    b0, b1 = b & _LOW32, b >> _S32
+    p00, p01, p10, p11 = a0 * b0, a0 * b1, a1 * b0, a1 * b1
+    mid = (p00 >> _S32) + (p01 & _LOW32) + (p10 & _LOW32)
+    return p11 + (p01 >> _S32) + (p10 >> _S32) + (mid >> _S32), a * b
+
+
+@numba.njit(cache=True)
+def philox4x64(c0, c1, c2, c3, k0, k1):
+    """The Philox4x64-10 block of counter (c0..c3) and key (k0, k1), all uint64."""
+    for r in range(10):
+        if r > 0:
+            k0 = k0 + _W0
+            k1 = k1 + _W1
+        hi0, lo0 = _mulhilo(_M0, c0)
+        hi1, lo1 = _mulhilo(_M1, c2)
+        c0, c1, c2, c3 = hi1 ^ c1 ^ k0, lo1, hi0 ^ c3 ^ k1, lo0
+    return c0, c1, c2, c3
+
+
+@numba.njit(cache=True)
+def _unit(word):
+    """Uniform in (0, 1) from the top 53 bits of a uint64."""
+    return (float(word >> _S11) + 0.5) * (1.0 / 9007199254740992.0)
+
+
+@numba.njit(cache=True)
+def uniforms4(seed, step, index, stream):
+    """Four independent uniforms in (0, 1) for (seed, step, index, stream)."""
+    w0, w1, w2, w3 = philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(0),
+                                np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
+    return _unit(w0), _unit(w1), _unit(w2), _unit(w3)
+
+
+@numba.njit(cache=True)
+def normals4(seed, step, index, stream):
+    """Four independent standard normals (Box-Muller) for (seed, step, index, stream)."""
+    u0, u1, u2, u3 = uniforms4(seed, step, index, stream)
+    r0, r1 = math.sqrt(-2.0 * math.log(u0)), math.sqrt(-2.0 * math.log(u2))
+    return (r0 * math.cos(2.0 * math.pi * u1), r0 * math.sin(2.0 * math.pi * u1),
+            r1 * math.cos(2.0 * math.pi * u3), r1 * math.sin(2.0 * math.pi * u3))
