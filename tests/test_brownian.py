@@ -106,3 +106,69 @@ def test_doublet_rotates_with_its_rotational_drag(tmp_path):
     ratio, sem = per_doublet.mean(), per_doublet.std() / np.sqrt(k)
     assert sem < 0.03
     assert abs(ratio - 1) < 4 * sem, (ratio, sem)
+
+
+def test_sedimentation_equilibrium_is_barometric(tmp_path):
+    # 2,000 monodisperse 1 um kaolinite spheres over a hard (reflecting) floor, no pair
+    # forces, 0.5 um apart on average horizontally... far apart: a 0.2 m wide box keeps
+    # the floor layer dilute (line fraction 0.01).  Start uniform in the lowest 3 um, relax
+    # for 5 s (10 relaxation times l^2/D = 0.48 s), sample 5-25 s.
+    n, d = 2000, 1e-6
+    width = 0.2
+    gen = np.random.default_rng(3)
+    x = (np.arange(n) + 0.5) * width / n
+    y = 0.5e-6 + gen.uniform(0.0, 3e-6, n)
+    cfg = load_config({"physics": NO_FORCES,
+                       "particles": {"num_particles": n, "diameter_min": d, "diameter_max": d,
+                                     "initial_state_csv": _csv(tmp_path, x, y, np.full(n, d))},
+                       "domain": {"box_width": width, "box_height": 20e-6},
+                       "numerics": {"bonding": False, "brownian_time_step": 1e-3, "duration": 25.0,
+                                    "frame_interval": 0.25}})
+    traj = simulate(cfg, progress=False)
+    drho = constants.KAOLINITE_DENSITY - constants.WATER_DENSITY
+    length = KT / (drho * np.pi * d**3 / 6 * constants.STANDARD_GRAVITY)  # kT / (dm g) = 0.485 um
+    h = traj.y[traj.times >= 5.0] - 0.5e-6  # height of the lowest point above the floor
+    # maximum-likelihood length of an exponential = the mean height; per particle the
+    # samples are correlated over ~l^2/D = 0.5 s (2 frames): sem from per-particle means
+    per_particle = h.mean(axis=0)
+    estimate, sem = per_particle.mean(), per_particle.std() / np.sqrt(n)
+    assert sem / length < 0.0075  # so a 3 % error is > 4 standard errors
+    assert estimate == pytest.approx(length, rel=0.03)
+    # the shape: the fraction above 2 l is exp(-2) = 0.135 (sem ~0.002 for these samples)
+    assert (h > 2 * length).mean() == pytest.approx(np.exp(-2), abs=0.01)
+
+
+@pytest.mark.parametrize("ionic_strength", [1.0, 0.001])
+def test_brownian_run_is_bit_identical_for_any_chunking(monkeypatch, ionic_strength):
+    # 300 particles of the paper's sizes with gravity, pair forces and captures; the
+    # noise is keyed by (seed, step, cluster), so 1, 2 and 3 row chunks give the same bits
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: pairs.chunk_bounds(n, threads))
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": ionic_strength},
+                       "particles": {"num_particles": 300},
+                       "numerics": {"duration": 0.05, "frame_interval": 0.01}})
+    runs = [simulate(cfg, progress=False, threads=t) for t in (1, 2, 3)]
+    assert runs[0].counters["barrier_escapes"] + runs[0].counters["barrier_captures"] > 0
+    for other in runs[1:]:
+        for name in ("x", "y", "aggregate_id", "bond_time"):
+            assert np.array_equal(getattr(runs[0], name), getattr(other, name), equal_nan=True), name
+
+
+def test_brownian_refusals_name_the_key():
+    base = {"physics": {"brownian": True}, "numerics": {"duration": 0.1, "frame_interval": 0.05}}
+    with pytest.raises(ConfigError, match="physics.temperature"):
+        load_config({**base, "physics": {"brownian": True, "temperature": 400.0}})
+    with pytest.raises(ConfigError, match="physics.van_der_waals_model"):
+        load_config({**base, "physics": {"brownian": True, "van_der_waals_model": "paper_eq2"}})
+    with pytest.raises(ConfigError, match="numerics.brownian_time_step"):
+        load_config({**base, "numerics": {"duration": 0.1, "frame_interval": 0.05, "brownian_time_step": 0.06}})
+    # a step too long for the forces outside a given inner gap is refused before the run
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0},
+                       "particles": {"num_particles": 50},
+                       "numerics": {"duration": 0.1, "frame_interval": 0.05, "brownian_inner_gap": 2e-9}})
+    with pytest.raises(ConfigError, match="numerics.brownian_inner_gap .* too small for numerics.brownian_time_step"):
+        simulate(cfg, progress=False)
+    # a trap inside the inner zone (1 M, 100 mV: secondary wells of the small pairs) is refused
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0, "surface_potential": 0.1},
+                       "particles": {"num_particles": 50}, "numerics": {"duration": 1.0, "frame_interval": 0.5}})
+    with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: .* trapped for .* reversible bonds"):
+        simulate(cfg, progress=False)

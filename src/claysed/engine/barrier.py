@@ -72,7 +72,10 @@ def capture_probability(r1, r2, psi1, psi2, h_a, h_q, h_out, p):
 
 _CLASS_DIAMETERS = 6  # pair classes: geometric grid of diameters over the run's size range
 _GAP_NODES = 400
-WELL_DEPTH_KT = 1.0  # a well inside the inner zone deeper than this is refused
+# A well inside the inner zone must empty (Kramers, over its lower barrier) within this
+# fraction of the run: the zone's crossings are decided at once, so a pair's time in such a
+# well is not represented.
+TRAP_FRACTION = 0.01
 
 
 @numba.njit(cache=True)
@@ -96,14 +99,26 @@ def _pair_classes(radius: np.ndarray, psi: np.ndarray):
     return [(a, b, p1, p2) for k, a in enumerate(grid) for b in grid[k:] for p1 in psis for p2 in psis if p1 <= p2]
 
 
-def _well_inside(energy: np.ndarray) -> float:
-    """Depth (kT) of the deepest interior minimum of energy that has higher ground on
-    both sides (0 if none)."""
-    depth = 0.0
+def _slowest_trap(gaps: np.ndarray, energy: np.ndarray, diffusivity: float) -> tuple[float, float, float]:
+    """The slowest-emptying well of the energy profile (U/kT on ``gaps``): (Kramers exit
+    time in s over the lower of its two barriers, that barrier in kT, the higher one in
+    kT); (0, 0, 0) without an interior minimum behind barriers of 1 kT or more.  Kramers: t = 2 pi / (D sqrt(u''_min
+    |u''_max|)) exp(du), curvatures by finite differences on the grid."""
+    slowest = (0.0, 0.0, 0.0)
+    curv = np.gradient(np.gradient(energy, gaps), gaps)
     for k in range(1, energy.size - 1):
-        if energy[k] < energy[k - 1] and energy[k] <= energy[k + 1]:
-            depth = max(depth, min(energy[:k].max(), energy[k + 1:].max()) - energy[k])
-    return depth
+        if not (energy[k] < energy[k - 1] and energy[k] <= energy[k + 1]):
+            continue
+        inner, outer = int(np.argmax(energy[:k])), k + 1 + int(np.argmax(energy[k + 1:]))
+        barriers = sorted((energy[inner] - energy[k], energy[outer] - energy[k]))
+        if barriers[0] < 1.0:  # no trap: left by plain diffusion (and Kramers does not apply)
+            continue
+        top = inner if energy[inner] - energy[k] == barriers[0] else outer
+        prefactor = 2 * np.pi / (diffusivity * np.sqrt(max(curv[k], 1e-300) * max(abs(curv[top]), 1e-300)))
+        time = prefactor * np.exp(min(barriers[0], 700.0))
+        if time > slowest[0]:
+            slowest = (float(time), float(barriers[0]), float(barriers[1]))
+    return slowest
 
 
 def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
@@ -114,9 +129,10 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
     resolves the pair force there, and at least 1.25 capture gaps.  A given value is
     checked the same way.  Refused (ConfigError naming the key) when the step cannot
     resolve the forces outside h_q, when the release gap 2 h_q reaches the interaction
-    cutoff, or when a well deeper than WELL_DEPTH_KT lies inside the zone (its trapping
-    time is not short against the step: reversible bonds there are not implemented)."""
-    from claysed import forces
+    cutoff, or when a well inside the zone (up to the release gap) holds a pair longer
+    than TRAP_FRACTION of the run: the decision is instantaneous, so only the outcome,
+    not the time spent there, would be right (reversible bonds are not implemented)."""
+    from claysed import constants, forces
     from claysed.errors import ConfigError
 
     nu = config.numerics
@@ -140,14 +156,19 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
         raise ConfigError(f"{key}: the inner gap {h_q:.3g} m must lie between numerics.capture_gap = "
                           f"{nu.capture_gap:g} m and half numerics.interaction_cutoff = {nu.interaction_cutoff:g} m; "
                           "use a shorter numerics.brownian_time_step")
-    zone = np.geomspace(nu.capture_gap, h_q, _GAP_NODES)
+    zone = np.geomspace(nu.capture_gap, 2 * h_q, 4 * _GAP_NODES)
+    kT = constants.BOLTZMANN * config.physics.temperature
     for r1, r2, psi1, psi2 in _pair_classes(radius, psi):
+        mobility = float(1 / forces.stokes_drag_coefficient(2 * r1, config.physics.viscosity)
+                         + 1 / forces.stokes_drag_coefficient(2 * r2, config.physics.viscosity))
         _, energy = _profile(zone, r1, r2, psi1, psi2, 1.0, p)
-        depth = _well_inside(energy)
-        if depth > WELL_DEPTH_KT:
+        time, low, high = _slowest_trap(zone, energy, kT * mobility)
+        if time > TRAP_FRACTION * nu.duration:
+            pair = f"{2 * r1 * 1e6:.3g}/{2 * r2 * 1e6:.3g} um pair"
             raise ConfigError(
-                f"{key}: a {depth:.1f} kT potential well of a {2 * r1 * 1e6:.3g}/{2 * r2 * 1e6:.3g} um pair lies "
-                f"inside the inner gap {h_q:.3g} m, where Brownian mode crosses by splitting probabilities; "
-                "a well there needs reversible bonds, not implemented yet: use a shorter "
-                "numerics.brownian_time_step (smaller inner gap) or physics.brownian: false")
+                f"{key}: a potential well of a {pair} lies inside the inner gap {h_q:.3g} m, behind barriers of "
+                f"{low:.1f} and {high:.1f} kT: a pair there is trapped for ~{time:.2g} s (Kramers), not short "
+                f"against numerics.duration = {nu.duration:g} s, and Brownian mode decides crossings of the inner "
+                "zone at once (reversible bonds for such wells are not implemented yet); use a shorter "
+                "numerics.brownian_time_step (a smaller inner gap) or physics.brownian: false")
     return float(h_q)
