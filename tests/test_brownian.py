@@ -170,5 +170,5 @@ def test_brownian_refusals_name_the_key():
     # a trap inside the inner zone (1 M, 100 mV: secondary wells of the small pairs) is refused
     cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0, "surface_potential": 0.1},
                        "particles": {"num_particles": 50}, "numerics": {"duration": 1.0, "frame_interval": 0.5}})
-    with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: .* trapped for .* reversible bonds"):
+    with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: .* trapped for .*reversible bonds"):
         simulate(cfg, progress=False)
