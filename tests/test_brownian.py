@@ -138,6 +138,63 @@ def test_sedimentation_equilibrium_is_barometric(tmp_path):
     assert (h > 2 * length).mean() == pytest.approx(np.exp(-2), abs=0.01)
 
 
+def _radial_splitting(r1, r2, psi, ionic_strength, hamaker, h0, h_a, h_b):
+    """Probability that a pair at gap h0 reaches h_a before h_b: the 1-D radial
+    Smoluchowski problem in a plane (n = 2) with a free-draining (constant) diffusivity,
+    P = int_h0^hb g / int_ha^hb g, g = exp(U/kT) / r (../shared/BROWNIAN.md section 2),
+    by scipy's adaptive quadrature of the public claysed.forces energy."""
+    debye = float(electrolyte.debye_length(ionic_strength))
+    grid = np.geomspace(h_a, h_b, 2001)
+    shift = float(np.max(forces.net_energy(grid, r1, r2, psi, psi, debye, hamaker))) / KT
+
+    def g(h):
+        return np.exp(forces.net_energy(h, r1, r2, psi, psi, debye, hamaker) / KT - shift) / (r1 + r2 + h)
+
+    breaks = list(grid[::100])
+    num = sum(integrate.quad(g, lo, hi, limit=200)[0] for lo, hi in zip(breaks[:-1], breaks[1:]) if hi > h0
+              for lo in [max(lo, h0)])
+    den = sum(integrate.quad(g, lo, hi, limit=200)[0] for lo, hi in zip(breaks[:-1], breaks[1:]))
+    return num / den
+
+
+# 0.2 um spheres at 10 mM with A = 1e-20 J: double-layer barriers of none, 2.1 and 6.6 kT
+# near 2-3 nm, 3-D Fuchs W = 0.92, 1.04 and ~6, and only shallow (<= 0.5 kT) outer wells
+SPLITTING_CASES = [0.010, 0.015, 0.018]
+
+
+@pytest.mark.parametrize("potential", SPLITTING_CASES)
+def test_capture_probability_matches_the_radial_quadrature(tmp_path, potential):
+    # 1,000 pairs far apart, no gravity, each at a 40 nm gap (the inner gap is 15 nm);
+    # a pair escapes when its gap first exceeds 120 nm in a frame (every step: the
+    # engine's own first passage), else it is captured (bond_time) or undecided.
+    k, d, r, hamaker = 1000, 0.2e-6, 0.1e-6, 1e-20
+    h0, hb, dt = 40e-9, 120e-9, 2e-6
+    width = 10e-6 * k
+    xc = (np.arange(k) + 0.5) * width / k
+    x = np.column_stack([xc - (r + h0 / 2), xc + (r + h0 / 2)]).ravel()
+    y = np.full(2 * k, 50e-6)
+    cfg = load_config({"physics": {"brownian": True, "gravity": 0.0, "ionic_strength": 0.01,
+                                   "surface_potential": potential, "hamaker_constant": hamaker},
+                       "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d,
+                                     "initial_state_csv": _csv(tmp_path, x, y, np.full(2 * k, d))},
+                       "domain": {"box_width": width, "box_height": 100e-6},
+                       "numerics": {"brownian_time_step": dt, "duration": 4e-3, "frame_interval": dt}})
+    traj = simulate(cfg, progress=False)
+    assert traj.inner_gap < h0  # the pairs start where the step resolves their forces
+    dx = traj.x[:, 1::2] - traj.x[:, ::2]
+    dx -= width * np.round(dx / width)
+    gap = np.hypot(dx, traj.y[:, 1::2] - traj.y[:, ::2]) - d
+    escaped_at = np.where((gap > hb).any(axis=0), traj.times[np.argmax(gap > hb, axis=0)], np.inf)
+    captured_at = np.nan_to_num(traj.bond_time[::2], nan=np.inf)
+    decided = np.isfinite(np.minimum(escaped_at, captured_at))
+    assert decided.mean() > 0.97
+    p_engine = (captured_at < escaped_at)[decided].mean()
+    p_ref = _radial_splitting(r, r, potential, 0.01, hamaker, h0, cfg.numerics.capture_gap, hb)
+    sem = np.sqrt(p_ref * (1 - p_ref) / decided.sum())  # binomial
+    print(f"psi={potential}: engine {p_engine:.4f}, quadrature {p_ref:.4f}, sem {sem:.4f}, decided {decided.sum()}")
+    assert abs(p_engine - p_ref) < 4 * sem, (p_engine, p_ref, sem)
+
+
 @pytest.mark.parametrize("ionic_strength", [1.0, 0.001])
 def test_brownian_run_is_bit_identical_for_any_chunking(monkeypatch, ionic_strength):
     # 300 particles of the paper's sizes with gravity, pair forces and captures; the
