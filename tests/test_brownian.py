@@ -229,3 +229,34 @@ def test_brownian_refusals_name_the_key():
                        "particles": {"num_particles": 50}, "numerics": {"duration": 1.0, "frame_interval": 0.5}})
     with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: .* trapped for .*reversible bonds"):
         simulate(cfg, progress=False)
+
+
+@pytest.mark.parametrize("dt", [4e-5, 1e-5])
+def test_zero_temperature_limit_is_the_deterministic_approach(tmp_path, dt):
+    # The two-body problem of test_engine_two_body (1 um above 0.5 um, 0.4 um apart, 1 M,
+    # 50 mV: no barrier) with kT scaled by 1e-12: no noise, and the splitting probability
+    # of a downhill inner zone is 1, so the pair bonds when it first reaches the inner gap.
+    # Reference: Radau's time to reach that gap; Euler-Maruyama is first order in dt.
+    from test_engine_two_body import D_BIG, D_SMALL, GAP0, Y_SMALL0, reference
+
+    r1, r2 = 0.5 * D_BIG, 0.5 * D_SMALL
+    csv = _csv(tmp_path, [10e-6, 10e-6], [Y_SMALL0 + r1 + r2 + GAP0, Y_SMALL0], [D_BIG, D_SMALL])
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0, "surface_potential": 0.05},
+                       "particles": {"num_particles": 2, "initial_state_csv": csv, "diameter_min": D_SMALL,
+                                     "diameter_max": D_BIG},
+                       "domain": {"box_width": 20e-6, "box_height": 40e-6},
+                       "numerics": {"brownian_time_step": dt, "duration": 0.3, "frame_interval": 0.05}})
+    traj = simulate(cfg, progress=False, thermal_energy_scale=1e-12)
+    assert traj.counters["barrier_captures"] == 1 and traj.counters["barrier_escapes"] == 0
+    h_q = traj.inner_gap
+
+    def reach_inner(_t, s):
+        return s[0] - s[1] - r1 - r2 - h_q
+
+    reach_inner.terminal = True
+    t_ref = reference(traj, 1.0, events=reach_inner).t_events[0][0]
+    # first order: the error of the crossing time is a few steps, and it shrinks with dt
+    print(f"dt={dt:g}: bond {traj.bond_time[0]:.6f} s, Radau {t_ref:.6f} s, error {(traj.bond_time[0] - t_ref) / dt:.2f} dt")
+    assert abs(traj.bond_time[0] - t_ref) < 5 * dt, (traj.bond_time[0], t_ref)
+    # bonded at the primary minimum, as the deterministic engine bonds
+    assert np.hypot(traj.x[-1, 1] - traj.x[-1, 0], traj.y[-1, 1] - traj.y[-1, 0]) - r1 - r2 < cfg.physics.born_gap
