@@ -260,3 +260,32 @@ def test_zero_temperature_limit_is_the_deterministic_approach(tmp_path, dt):
     assert abs(traj.bond_time[0] - t_ref) < 5 * dt, (traj.bond_time[0], t_ref)
     # bonded at the primary minimum, as the deterministic engine bonds
     assert np.hypot(traj.x[-1, 1] - traj.x[-1, 0], traj.y[-1, 1] - traj.y[-1, 0]) - r1 - r2 < cfg.physics.born_gap
+
+
+def test_brownian_resume_after_a_crash_is_bit_identical(tmp_path, monkeypatch):
+    # the random stream is keyed by the step count, which the checkpoint carries
+    from claysed.engine import brownian
+
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0},
+                       "particles": {"num_particles": 200},
+                       "numerics": {"duration": 0.05, "frame_interval": 0.01, "checkpoint_interval": 1e-6}})
+    whole = simulate(cfg, progress=False)
+    checkpoint = tmp_path / "run.checkpoint.npz"
+    calls = {"n": 0}
+    real = brownian.advance
+
+    def crashing(*args):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt  # as a kill between frames 3 and 4
+        return real(*args)
+
+    monkeypatch.setattr(brownian, "advance", crashing)
+    with pytest.raises(KeyboardInterrupt):
+        simulate(cfg, progress=False, checkpoint=checkpoint)
+    monkeypatch.setattr(brownian, "advance", real)
+    assert checkpoint.exists()
+    resumed = simulate(cfg, progress=False, checkpoint=checkpoint, resume=True)
+    for name in ("x", "y", "aggregate_id", "bond_time"):
+        assert np.array_equal(getattr(whole, name), getattr(resumed, name), equal_nan=True), name
+    assert resumed.counters == whole.counters
