@@ -12,7 +12,8 @@ centres, and by the strong Markov property its fate is the splitting probability
     g(h) = exp(U(h)/kT) / (r^(n-1) D),  r = r_i + r_j + h,  n = 2 (motion in a plane),
 
 of reaching the capture gap h_a (the primary minimum) before the release gap h_out.  A
-captured pair falls into its primary minimum and bonds; an escaped one is put at h_out.
+captured pair falls into its primary minimum and bonds; an escaped one is put at h_out
+(state.RELEASE_FACTOR h_q).
 D is constant (free draining) and cancels.  Exact when the step resolves the motion
 outside h_q and the excursion inside is short against the step (no well inside h_q:
 :func:`check_inner_zone` refuses a run otherwise).
@@ -26,6 +27,7 @@ import numba
 import numpy as np
 
 from claysed.engine.laws import net_pair_energy, net_pair_force
+from claysed.engine.state import RELEASE_FACTOR
 
 _NODES = 192  # quadrature nodes per segment ([h_a, h_q] and [h_q, h_out]), geometric
 
@@ -128,7 +130,7 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
     pair class relaxes slower than ``stiffness_factor / brownian_time_step``, i.e. the step
     resolves the pair force there, and at least 1.25 capture gaps.  A given value is
     checked the same way.  Refused (ConfigError naming the key) when the step cannot
-    resolve the forces outside h_q, when the release gap 2 h_q reaches the interaction
+    resolve the forces outside h_q, when the release gap 1.25 h_q reaches the interaction
     cutoff, or when a well inside the zone (up to the release gap) holds a pair longer
     than TRAP_FRACTION of the run: the decision is instantaneous, so only the outcome,
     not the time spent there, would be right (reversible bonds are not implemented)."""
@@ -152,11 +154,12 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
         raise ConfigError(f"numerics.brownian_inner_gap = {h_q:g} m is too small for numerics.brownian_time_step = "
                           f"{dt:g} s: pair forces outside it relax faster than stiffness_factor / dt; "
                           f"use at least {need:.3g} m, or a shorter step")
-    if 2 * h_q >= nu.interaction_cutoff or h_q <= nu.capture_gap:
+    release = RELEASE_FACTOR * h_q
+    if release >= nu.interaction_cutoff or h_q <= nu.capture_gap:
         raise ConfigError(f"{key}: the inner gap {h_q:.3g} m must lie between numerics.capture_gap = "
-                          f"{nu.capture_gap:g} m and half numerics.interaction_cutoff = {nu.interaction_cutoff:g} m; "
+                          f"{nu.capture_gap:g} m and numerics.interaction_cutoff = {nu.interaction_cutoff:g} m / {RELEASE_FACTOR}; "
                           "use a shorter numerics.brownian_time_step")
-    zone = np.geomspace(nu.capture_gap, 2 * h_q, 4 * _GAP_NODES)
+    zone = np.geomspace(nu.capture_gap, release, 4 * _GAP_NODES)
     kT = constants.BOLTZMANN * config.physics.temperature
     for r1, r2, psi1, psi2 in _pair_classes(radius, psi):
         mobility = float(1 / forces.stokes_drag_coefficient(2 * r1, config.physics.viscosity)

@@ -103,6 +103,12 @@ COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", 
                  "barrier_escapes", "barrier_captures")
 NUM_COUNTERS = len(COUNTER_NAMES)
 
+# A pair that escapes the inner zone is put at this multiple of the inner gap: far enough
+# that it does not re-enter at once, near enough that the zone [capture gap, release gap]
+# rarely holds a resolved secondary well (barrier.inner_gap refuses one that traps).
+RELEASE_FACTOR = 1.25
+
+
 def make_params(config, box_width: float, box_height: float, inner_gap: float = -math.inf) -> Params:
     """The kernels' constants from a validated RunConfig, the box of its initial state and,
     in Brownian mode, the inner gap (:func:`claysed.engine.barrier.inner_gap`)."""
@@ -137,7 +143,7 @@ def make_params(config, box_width: float, box_height: float, inner_gap: float = 
         seed=int(config.seed),
         dt_brownian=float(nu.brownian_time_step),
         inner_gap=float(inner_gap),
-        release_gap=2.0 * float(inner_gap) if math.isfinite(inner_gap) else -math.inf,
+        release_gap=RELEASE_FACTOR * float(inner_gap) if math.isfinite(inner_gap) else -math.inf,
     )
 
 
