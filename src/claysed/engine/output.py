@@ -1,7 +1,7 @@
 """The trajectory file: an xarray Dataset written as compressed netCDF4, atomically.
 
 Layout (docs/engine.md has the full list): dims ``time``, ``particle``; ``x``, ``y``,
-``aggregate_id``, ``deposited`` per frame and particle; ``radius``, ``surface_potential``
+``aggregate_id``, ``deposited``, ``image_x`` per frame and particle; ``radius``, ``surface_potential``
 per particle; every physical and numerical parameter as a global attribute (flattened
 ``section.key`` names) plus the headline ones (``ionic_strength``, ``box_width``, ...)
 that the analysis reads.  Units are CF/UDUNITS strings.
@@ -61,6 +61,10 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
                              {"units": "1", "long_name": "rigid cluster label (lowest member index)"}),
             "deposited": (("time", "particle"), traj.deposited,
                           {"units": "1", "long_name": "1 once the particle's cluster rests on the floor"}),
+            "image_x": (("time", "particle"),
+                        traj.image_x if traj.image_x is not None else np.zeros(traj.x.shape, np.int32),
+                        {"units": "1", "long_name": "periodic image of x (0 with side walls)",
+                         "comment": "unwrapped x = x + image_x * box_width"}),
             "radius": (("particle",), traj.initial.radius, quantities.attrs("radius")),
             "bond_time": (("particle",), traj.bond_time,
                           {"units": "s", "long_name": "time the particle first bonded to another (NaN: never)"}),

@@ -32,7 +32,7 @@ from claysed.errors import ConfigError, SimulationError
 log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2  # 2: image_x per frame
 # Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
 # a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
 # 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
@@ -62,6 +62,9 @@ class Trajectory:
     counters: dict[str, int]
     debye_length: float  # m
     wall_time: float  # s
+    # (frames, N) int32: periodic image of x, the engine's unwrapped x // box_width (0 with walls);
+    # unwrapped x = x + image_x * box_width
+    image_x: np.ndarray | None = None
 
 
 def _derived(config: RunConfig, state: InitialState):
@@ -175,12 +178,12 @@ class _Progress:
 
 
 def _write_checkpoint(path: Path, digest: str, frame: int, t: float, x, y, label, mobile,
-                      xs, ys, ids, dep, counters, bond_time) -> None:
+                      xs, ys, ids, dep, counters, bond_time, img) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     with open(tmp, "wb") as handle:
         np.savez(handle, version=CHECKPOINT_VERSION, digest=digest, frame=frame, t=t, x=x, y=y,
                  label=label, mobile=mobile, xs=xs[: frame + 1], ys=ys[: frame + 1], ids=ids[: frame + 1],
-                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time)
+                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1])
     os.replace(tmp, path)
 
 
@@ -228,6 +231,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     ys = np.empty((times.size, n))
     ids = np.empty((times.size, n), np.int32)
     dep = np.empty((times.size, n), np.int8)
+    img = np.zeros((times.size, n), np.int32)
     x = state.x.astype(np.float64).copy()
     y = state.y.astype(np.float64).copy()
     label = np.arange(n, dtype=np.int64)
@@ -243,12 +247,14 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         x, y, label, mobile = saved["x"], saved["y"], saved["label"], saved["mobile"].astype(np.bool_)
         xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
         ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
+        img[: first + 1] = saved["img"]
         counters = saved["counters"].astype(np.int64)
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
     else:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
+        img[0] = np.floor_divide(x, state.box_width) if periodic else 0
     fault = np.zeros(5)
     bounds = force_chunks(n, threads)
     bar = _Progress(float(times[-1]), progress)
@@ -263,11 +269,12 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
                 _raise_fault(status, fault)
             xs[k] = np.mod(x, state.box_width) if periodic else x
             ys[k], ids[k], dep[k] = y, label, ~mobile[label]
+            img[k] = np.floor_divide(x, state.box_width) if periodic else 0
             clusters = np.unique(label).size
             bar.update(float(times[k]), f"{clusters} clusters, {int(counters[0])} steps")
             if checkpoint is not None and wallclock.perf_counter() - last_checkpoint > config.numerics.checkpoint_interval:
                 _write_checkpoint(checkpoint, digest, k, float(times[k]), x, y, label, mobile, xs, ys, ids, dep,
-                                  counters, bond_time)
+                                  counters, bond_time, img)
                 last_checkpoint = wallclock.perf_counter()
     finally:
         bar.close()
@@ -276,4 +283,4 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     names = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
              "steps_stiffness_limited", "steps_displacement_limited")
     return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
-                      wallclock.perf_counter() - started)
+                      wallclock.perf_counter() - started, img)
