@@ -49,8 +49,9 @@ def read_trajectory(path):
         with xr.open_dataset(path, decode_times=False) as ds:
             ds = ds.load()
     except Exception as error:  # netCDF4/h5py raise OSError, ValueError, RuntimeError...
+        # one line: xarray's message for a file no backend knows spans several
         raise ConfigError(
-            f"{path}: not a readable netCDF trajectory ({type(error).__name__}: {error})"
+            f"{path}: not a readable netCDF trajectory ({type(error).__name__}: {' '.join(str(error).split())})"
         ) from None
     missing = [v for v in ("x", "y", "radius") if v not in ds]
     missing += [a for a in ("box_width", "periodic_x") if a not in ds.attrs]
