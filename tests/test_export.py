@@ -96,7 +96,8 @@ def test_gsd_reads_back_frame_by_frame(exported, frames):
 
 
 def test_mdanalysis_reads_each_format(exported, frames):
-    mda = pytest.importorskip("MDAnalysis")
+    import MDAnalysis as mda  # the test extra has it: a failed import fails the test
+
     warnings.simplefilter("ignore")  # MDAnalysis warns that "kaolinite" is no element
     lx, ly = frames.box
     gsd = mda.Universe(str(exported["gsd"]))
@@ -146,9 +147,11 @@ def test_xyz_columns_hold_radius_and_aggregate_id(exported, frames):
 
 
 def test_ovito_opens_each_format(exported, frames):
-    ovito_io = pytest.importorskip("ovito.io")
+    # the test extra has ovito; .ci/run installs the system libraries it loads
+    from ovito.io import import_file
+
     for fmt, path in exported.items():
-        pipeline = ovito_io.import_file(str(path))
+        pipeline = import_file(str(path))
         assert pipeline.source.num_frames == frames.num_frames, fmt
         for k in (0, frames.num_frames - 1):
             data = pipeline.compute(k)
