@@ -17,6 +17,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/reproduction.smk"
+include: "workflow/rules/movies.smk"
 
 
 localrules:
@@ -39,3 +40,5 @@ rule all:
         f"{RESULTS}/tables/max_density.csv",
         # the claim-by-claim reproduction table (issue 7), for the study and for each preset
         f"{RESULTS}/tables/reproduction.csv",
+        # one movie per condition, the first seed's run (issue 18)
+        expand(f"{RESULTS}/movies/{{point}}/movie.mp4", point=POINTS),

@@ -94,7 +94,8 @@ def fresh(tmp_path_factory) -> Path:
 def test_default_dry_run_job_counts(fresh):
     # paper mode: 4 ionic strengths at 50 mV + 5 potentials at 1 M, sharing (1 M, 50 mV):
     # 8 grid points x 3 seeds
-    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, **STUDY_SINGLETONS,
+    # and one movie per grid point
+    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, "movie": 8, **STUDY_SINGLETONS,
                                    **FORCE_JOBS}
 
 
@@ -206,6 +207,9 @@ def test_tiny_study_outputs(tiny):
                  "max_density"):
         png = tiny / f"results/figures/{name}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+    for run in TINY_RUNS:  # one movie per condition, of seed 1: an MP4 container
+        point = run.removeprefix("results/runs/").removesuffix("/seed=1")
+        assert (tiny / f"results/movies/{point}/movie.mp4").read_bytes()[4:8] == b"ftyp"
 
 
 @pytest.mark.slow
@@ -213,7 +217,7 @@ def test_tiny_study_report(tiny):
     html = (tiny / "results/report.html").read_text(errors="replace")
     for name in ("figure5.png", "figure6.png", "figure7.png", "max_density.png",
                  "figure4_paper.png", "comparison.csv", "summary.csv", "max_density.csv",
-                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv"):
+                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv", "movie.mp4"):
         assert name in html, name
 
 
@@ -265,7 +269,7 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
                        **{"sweeps.surface_potential.ionic_strength": 0.1})
     out = snakemake(tiny, "-n", "--configfile", str(cfg))
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
-        "simulate": 1, "analyse": 1, "combine": 1, "figure6": 1, "figure7": 1,
+        "simulate": 1, "analyse": 1, "movie": 1, "combine": 1, "figure6": 1, "figure7": 1,
         "max_density_figure": 1, "reproduction": 1, "all": 1}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
