@@ -12,14 +12,21 @@ def add_parser(subparsers) -> None:
         "simulate",
         help="run one DEM simulation and write its trajectory (netCDF)",
         description="Run one DEM simulation described by a YAML config (sections physics, particles, "
-        "domain, numerics, and seed; see docs/engine.md) and write the trajectory as netCDF.",
+        "domain, numerics, and seed; see docs/engine.md) and write the trajectory as netCDF. With "
+        "--continue-from TRAJ instead of a config, extend a finished run: its frames are kept and the run "
+        "goes on from its last frame to a longer --set numerics.duration=...",
     )
-    parser.add_argument("config", type=Path, help="run config (YAML)")
+    parser.add_argument("config", type=Path, nargs="?", default=None,
+                        help="run config (YAML); not with --continue-from, which takes the run's own config")
     parser.add_argument("-o", "--output", type=Path, required=True,
                         help="trajectory file to write (.nc); its directory is created if missing")
     parser.add_argument("--checkpoint", type=Path, default=None,
                         help="checkpoint file (default: OUTPUT with suffix .checkpoint.npz)")
-    parser.add_argument("--resume", action="store_true", help="continue from the checkpoint if it exists")
+    parser.add_argument("--resume", action="store_true",
+                        help="continue a killed run from its checkpoint (an error if there is none)")
+    parser.add_argument("--continue-from", type=Path, default=None, metavar="TRAJ",
+                        help="extend the finished run TRAJ (a claysed trajectory) to a longer "
+                        "--set numerics.duration=...; OUTPUT may be TRAJ itself (replaced atomically)")
     parser.add_argument("--quiet", action="store_true", help="no progress output")
     parser.add_argument("--threads", type=_threads, default=1,
                         help="threads of the pair-force loop (default 1; used from 2,000 particles on; at most "
@@ -78,6 +85,31 @@ def _apply_overrides(raw: dict, overrides: list[str]) -> dict:
     return raw
 
 
+# What --set may change when a run is continued: anything else would make the frames before
+# and after the continuation belong to different runs.
+CONTINUE_KEYS = ("numerics.duration", "numerics.checkpoint_interval")
+
+
+def _continuation(path: Path, overrides: list[str]):
+    """(config, Continuation, attributes) of a finished run extended by ``overrides``."""
+    from claysed.engine.config import load_config
+    from claysed.engine.output import read_continuation
+    from claysed.errors import ConfigError
+
+    raw, initial, attrs = read_continuation(path)
+    before = load_config(raw).flat_attributes()
+    config = load_config(_apply_overrides(raw, overrides))
+    changed = sorted(k for k, v in config.flat_attributes().items() if v != before[k] and k not in CONTINUE_KEYS)
+    if changed:
+        raise ConfigError(f"--continue-from: only {' and '.join(CONTINUE_KEYS)} may change, not "
+                          f"{', '.join(changed)} (the frames of {str(path)!r} were made with its own value)")
+    last = float(initial.times[-1])
+    if config.numerics.duration <= last * (1 + 1e-12):
+        raise ConfigError(f"--continue-from: numerics.duration = {config.numerics.duration:g} s must exceed the last "
+                          f"frame of {str(path)!r}, t = {last:g} s (give --set numerics.duration=...)")
+    return config, initial, attrs
+
+
 def run(args: argparse.Namespace) -> int:
     import yaml
 
@@ -86,16 +118,29 @@ def run(args: argparse.Namespace) -> int:
     from claysed.engine.output import to_dataset, write_netcdf
     from claysed.errors import ConfigError
 
-    if not args.config.is_file():
-        raise ConfigError(f"config file {str(args.config)!r} does not exist")
-    try:
-        raw = yaml.safe_load(args.config.read_text()) or {}
-    except yaml.YAMLError as error:
-        raise ConfigError(yaml_error_message(args.config, error)) from None
-    if not isinstance(raw, dict):
-        raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
-    config = load_config(_apply_overrides(raw, args.set))
+    initial = previous = None
+    if args.continue_from is not None:
+        if args.config is not None:
+            raise ConfigError("give a run config or --continue-from TRAJ, not both (a continued run keeps "
+                              "the config its trajectory records)")
+        config, initial, previous = _continuation(args.continue_from, args.set)
+    else:
+        if args.config is None:
+            raise ConfigError("give a run config (YAML), or --continue-from TRAJ to extend a finished run")
+        if not args.config.is_file():
+            raise ConfigError(f"config file {str(args.config)!r} does not exist")
+        try:
+            raw = yaml.safe_load(args.config.read_text()) or {}
+        except yaml.YAMLError as error:
+            raise ConfigError(yaml_error_message(args.config, error)) from None
+        if not isinstance(raw, dict):
+            raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
+        config = load_config(_apply_overrides(raw, args.set))
     checkpoint = args.checkpoint or args.output.with_suffix(".checkpoint.npz")
+    if args.resume and not checkpoint.exists():
+        hint = (f"{str(args.output)!r} is a finished run: extend it with --continue-from {args.output} "
+                "--set numerics.duration=..." if args.output.exists() else "run without --resume to start")
+        raise ConfigError(f"--resume: there is no checkpoint {str(checkpoint)!r} to resume from; {hint}")
     _check_writable(args.output, "output")
     _check_writable(checkpoint, "checkpoint")
     import numba
@@ -104,8 +149,13 @@ def run(args: argparse.Namespace) -> int:
         print(f"claysed simulate: --threads {args.threads} is more than the {numba.get_num_threads()} threads "
               f"Numba has (NUMBA_NUM_THREADS); using {numba.get_num_threads()}", file=sys.stderr)
     traj = simulate(config, checkpoint=checkpoint, resume=args.resume, progress=not args.quiet,
-                    threads=args.threads)
-    write_netcdf(to_dataset(traj), args.output)
+                    threads=args.threads, initial=initial)
+    dataset = to_dataset(traj)
+    if previous is not None:
+        dataset.attrs["history"] = (f"{previous.get('history', '')}\n{dataset.attrs['history']} "
+                                    f"--continue-from {args.continue_from} (from t = {initial.times[-1]:g} s)")
+        dataset.attrs["wall_time"] = float(previous.get("wall_time", 0.0)) + traj.wall_time
+    write_netcdf(dataset, args.output)
     if not args.quiet:
         c = traj.counters
         print(f"claysed simulate: wrote {args.output} ({traj.times.size} frames, {traj.initial.radius.size} particles; "

@@ -117,3 +117,59 @@ def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
         if tmp.exists():
             tmp.unlink()
     return path
+
+
+def raw_config_from_attributes(attrs) -> dict:
+    """The nested run config (for :func:`claysed.engine.load_config`) that a trajectory's
+    global attributes record (the inverse of ``RunConfig.flat_attributes``)."""
+    import dataclasses
+
+    from claysed.engine.config import RunConfig
+
+    def plain(value):
+        value = value.item() if isinstance(value, np.generic) or (isinstance(value, np.ndarray) and value.size == 1) \
+            else value
+        return None if isinstance(value, str) and value == "" else value
+
+    raw: dict = {"seed": plain(attrs["seed"])}
+    defaults = RunConfig()
+    for section in ("physics", "particles", "domain", "numerics"):
+        raw[section] = {}
+        for field in dataclasses.fields(getattr(defaults, section)):
+            value = plain(attrs[f"{section}.{field.name}"])
+            if isinstance(field.default, bool):
+                value = bool(value)
+            raw[section][field.name] = value
+    return raw
+
+
+def read_continuation(path):
+    """``(raw_config, Continuation, attributes)`` of a finished claysed trajectory, or
+    ConfigError naming the file.  The Continuation holds every frame;
+    :func:`claysed.engine.simulate` with ``initial=`` goes on from the last one."""
+    from claysed.analysis.io import read_trajectory
+    from claysed.engine.initial import InitialState
+    from claysed.engine.run import Continuation
+    from claysed.errors import ConfigError
+
+    ds = read_trajectory(path)
+    missing = [v for v in ("aggregate_id", "deposited", "bond_time", "surface_potential") if v not in ds]
+    missing += [a for a in ("seed", "method", "box_height", "numerics.duration") if a not in ds.attrs]
+    if int(np.asarray(ds.attrs["periodic_x"]).item()) and "image_x" not in ds:
+        missing.append("image_x (periodic sides: the unwrapped x)")
+    if missing:
+        raise ConfigError(f"{path}: cannot be continued, it lacks {', '.join(missing)}")
+    if str(ds.attrs["method"]) != METHOD:
+        raise ConfigError(f"{path}: made by the method {ds.attrs['method']!r}; this claysed continues {METHOD!r}")
+    try:
+        raw = raw_config_from_attributes(ds.attrs)
+    except KeyError as error:
+        raise ConfigError(f"{path}: cannot be continued, it lacks the attribute {error.args[0]}") from None
+    x, y = ds["x"].to_numpy(), ds["y"].to_numpy()
+    image = ds["image_x"].to_numpy().astype(np.int32) if "image_x" in ds else np.zeros(x.shape, np.int32)
+    state = InitialState(x[0].copy(), y[0].copy(), ds["radius"].to_numpy(), ds["surface_potential"].to_numpy(),
+                         float(ds.attrs["box_width"]), float(ds.attrs["box_height"]))
+    counters = {k.removeprefix("counter."): int(v) for k, v in ds.attrs.items() if k.startswith("counter.")}
+    return raw, Continuation(state, ds["time"].to_numpy().astype(float), x, y,
+                             ds["aggregate_id"].to_numpy().astype(np.int32), ds["deposited"].to_numpy().astype(np.int8),
+                             image, ds["bond_time"].to_numpy().astype(float), counters), dict(ds.attrs)

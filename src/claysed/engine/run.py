@@ -67,6 +67,26 @@ class Trajectory:
     image_x: np.ndarray | None = None
 
 
+@dataclass
+class Continuation:
+    """The frames of a finished run, to extend it (:func:`claysed.engine.output.read_continuation`).
+
+    ``simulate(config, initial=...)`` keeps these frames as the first part of its
+    trajectory and goes on from the last one: unwrapped x = x + image_x * box_width, y,
+    the clusters (``aggregate_id``), their deposition, ``bond_time`` and the counters.
+    """
+
+    state: InitialState  # radii, potentials, box, and the positions of frame 0
+    times: np.ndarray  # (F,) s
+    x: np.ndarray  # (F, N) m, wrapped
+    y: np.ndarray  # (F, N) m
+    aggregate_id: np.ndarray  # (F, N)
+    deposited: np.ndarray  # (F, N)
+    image_x: np.ndarray  # (F, N)
+    bond_time: np.ndarray  # (N,) s
+    counters: dict[str, int]
+
+
 def _derived(config: RunConfig, state: InitialState):
     """Kernel arrays: per-particle drag, rotational drag, weight; params and flags."""
     ph, nu, dom = config.physics, config.numerics, config.domain
@@ -118,6 +138,9 @@ def config_digest(config: RunConfig) -> str:
     text = json.dumps(config.to_dict(), sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
+
+_COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
+                  "steps_stiffness_limited", "steps_displacement_limited")
 
 _FAULTS = {
     kernels.FAULT_NONFINITE_FORCE: "non-finite force",
@@ -199,7 +222,7 @@ def _read_checkpoint(path: Path, digest: str):
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
              progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
-             threads: int = 1) -> Trajectory:
+             threads: int = 1, initial: Continuation | None = None) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -219,14 +242,19 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         Default 1: on a machine whose cores are busy with other jobs (parallel Snakemake
         jobs), a thread that waits for a core stalls every parallel region, and 2 threads
         then run several times slower than 1.
+    initial : Continuation, optional
+        Extend a finished run: its frames are kept and the run goes on from the last one
+        to ``numerics.duration`` (the frame times continue the run's own grid).
     """
     started = wallclock.perf_counter()
-    state = make_initial_state(config)
+    state = make_initial_state(config) if initial is None else initial.state
     periodic = config.domain.side_boundary == "periodic"
     check_initial_state(state, periodic)
     zeta, rot_drag, weight, params, flags, debye = _derived(config, state)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
+    if initial is not None:
+        times = np.concatenate([initial.times, times[times > initial.times[-1] + 1e-9 * config.numerics.frame_interval]])
     xs = np.empty((times.size, n))
     ys = np.empty((times.size, n))
     ids = np.empty((times.size, n), np.int32)
@@ -251,6 +279,17 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         counters = saved["counters"].astype(np.int64)
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
+    elif initial is not None:
+        first = initial.times.size - 1
+        xs[: first + 1], ys[: first + 1], ids[: first + 1] = initial.x, initial.y, initial.aggregate_id
+        dep[: first + 1], img[: first + 1] = initial.deposited, initial.image_x
+        x = initial.x[-1] + initial.image_x[-1] * state.box_width
+        y = initial.y[-1].astype(np.float64).copy()
+        label = initial.aggregate_id[-1].astype(np.int64)
+        mobile = initial.deposited[-1] == 0  # every member of a cluster carries its root's flag
+        bond_time = initial.bond_time.astype(np.float64).copy()
+        counters = np.array([initial.counters.get(name, 0) for name in _COUNTER_NAMES], np.int64)
+        log.info("continuing from t = %.6g s", times[first])
     else:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
@@ -280,7 +319,6 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         bar.close()
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
-    names = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
-             "steps_stiffness_limited", "steps_displacement_limited")
-    return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
+    return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(_COUNTER_NAMES, map(int, counters))),
+                      debye,
                       wallclock.perf_counter() - started, img)
