@@ -216,6 +216,9 @@ def _atomic(path: Path, write) -> Path:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     try:
         write(tmp)
+        umask = os.umask(0)  # the gsd library creates its files 0640: give the usual mode
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     finally:
         if tmp.exists():
