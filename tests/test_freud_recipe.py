@@ -57,3 +57,23 @@ def test_freud_recipe_equals_the_gap_rule(trajectory, gap_threshold):
         np.testing.assert_array_equal(theirs, ours, err_msg=f"frame {k}")
         multi += int(np.sum(np.bincount(ours) > 1))
     assert multi > 0  # the comparison included clusters, not only free particles
+
+
+@pytest.mark.parametrize("periodic", [True, False])
+def test_freud_recipe_at_the_seam_the_walls_the_floor_and_the_top(periodic):
+    """Placements where a wrong box goes wrong: a pair 0.5 nm apart across the periodic seam
+    (bonded only with periodic sides), a pair touching the two side walls (2 r apart through
+    the seam: bonded only if the seam were periodic), and particles on the floor and at the
+    top of the column (never bonded through the open top)."""
+    freud_clusters = recipe()
+    r, width = 0.5e-6, 10e-6
+    x = np.array([0.3e-6, width - 0.7e-6 - 0.5e-9, r, width - r, 5e-6, 5e-6])
+    y = np.array([3e-6, 3e-6, 6e-6, 6e-6, r, 9e-6])
+    radius = np.full(6, r)
+    if not periodic:  # the first pair sits inside the walls there
+        x[0], x[1] = r, width - r - 1e-6
+    ours = find_aggregates(x, y, radius, width, periodic)
+    # surface gaps: pair (0, 1) 0.5 nm through the seam; pair (2, 3) 0 through the seam
+    expected = [0, 0, 1, 1, 2, 3] if periodic else [0, 1, 2, 3, 4, 5]
+    np.testing.assert_array_equal(ours, expected)
+    np.testing.assert_array_equal(labels_from_ids(np.asarray(freud_clusters(x, y, radius, width, periodic))), ours)
