@@ -150,3 +150,28 @@ def test_resume_with_nothing_to_resume_stops(half_run, tmp_path):
     done = _run(half.with_suffix(".yaml"), "-o", tmp_path / "new.nc", "--resume")
     assert done.returncode == 2 and "run without --resume" in done.stderr
     assert not (tmp_path / "new.nc").exists()
+
+
+def test_a_negative_image_costs_at_most_one_rounding_of_the_box_width(tmp_path):
+    """The limit of the exactness (module docstring): a particle with image -1 at the frame
+    continued from is stored as np.mod(x, box_width), which rounds.  Library level."""
+    import dataclasses
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from engine_helpers import run_particles
+
+    from claysed.engine import simulate
+    from claysed.engine.output import read_continuation, to_dataset, write_netcdf
+
+    width = 20e-6  # a large particle settles onto a small one across the seam (test_export)
+    whole = run_particles(tmp_path, [0.2e-6, width - 0.6e-6], [11.05e-6, 10e-6], [1.4e-6, 0.6e-6],
+                          physics={"ionic_strength": 1.0}, numerics={"duration": 1.0, "frame_interval": 0.1})
+    numerics = dataclasses.replace(whole.config.numerics, duration=0.5)
+    half = simulate(dataclasses.replace(whole.config, numerics=numerics), progress=False)
+    assert half.image_x[-1].tolist() == [0, -1]
+    _, initial, _ = read_continuation(write_netcdf(to_dataset(half), tmp_path / "half.nc"))
+    continued = simulate(whole.config, progress=False, initial=initial)
+    for name in ("y", "aggregate_id", "deposited", "image_x", "bond_time"):
+        np.testing.assert_array_equal(getattr(continued, name), getattr(whole, name), err_msg=name)
+    np.testing.assert_array_equal(continued.x[:6], whole.x[:6])
+    assert np.max(np.abs(continued.x - whole.x)) <= np.spacing(width)

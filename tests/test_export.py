@@ -251,3 +251,21 @@ def test_unknown_suffix_needs_format(trajectory, tmp_path):
     with pytest.raises(ConfigError, match="--format"):
         ex.export(trajectory, tmp_path / "t.dat")
     assert ex.export(trajectory, tmp_path / "t.dat", "xyz").read_text().startswith("80\n")
+
+
+def test_image_flags_keep_a_cluster_across_the_seam_in_one_piece(tmp_path):
+    """A large particle settles onto a small one across the periodic seam: the engine keeps
+    the pair's unwrapped x in one piece, and image_x is what recovers it from the wrapped x."""
+    sys.path.insert(0, str(Path(__file__).parent))
+    from engine_helpers import run_particles
+
+    width = 20e-6
+    traj = run_particles(tmp_path, [0.2e-6, width - 0.6e-6], [11.05e-6, 10e-6], [1.4e-6, 0.6e-6],
+                         physics={"ionic_strength": 1.0}, numerics={"duration": 1.0, "frame_interval": 0.1})
+    assert traj.aggregate_id[-1].tolist() == [0, 0] and traj.counters["primary_bonds"] == 1
+    assert np.all((traj.x >= 0) & (traj.x < width))
+    assert traj.image_x[-1].tolist() == [0, -1]
+    unwrapped = traj.x[-1] + traj.image_x[-1] * width
+    gap = np.hypot(*np.diff([unwrapped, traj.y[-1]], axis=1).ravel()) - 1.0e-6
+    assert abs(gap) < traj.config.numerics.capture_gap  # in contact, not a box width apart
+    assert abs(traj.x[-1, 1] - traj.x[-1, 0]) > width / 2  # while the wrapped x are far apart
