@@ -34,7 +34,7 @@ log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
 BROWNIAN_METHOD = "brownian-rigid-clusters-splitting-probability"
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2  # 2: image_x per frame
 # Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
 # a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
 # 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
@@ -65,6 +65,30 @@ class Trajectory:
     debye_length: float  # m
     wall_time: float  # s
     inner_gap: float = math.nan  # m, Brownian mode's inner gap (NaN: deterministic)
+    # (frames, N) int32: periodic image of x, the engine's unwrapped x // box_width (0 with walls);
+    # unwrapped x = x + image_x * box_width
+    image_x: np.ndarray | None = None
+
+
+@dataclass
+class Continuation:
+    """The frames of a finished run, to extend it (:func:`claysed.engine.output.read_continuation`).
+
+    ``simulate(config, initial=...)`` keeps these frames as the first part of its
+    trajectory and goes on from the last one: unwrapped x = x + image_x * box_width, y,
+    the clusters (``aggregate_id``), their deposition, ``bond_time`` and the counters
+    (whose step count keys Brownian mode's random numbers, so the stream continues).
+    """
+
+    state: InitialState  # radii, potentials, box, and the positions of frame 0
+    times: np.ndarray  # (F,) s
+    x: np.ndarray  # (F, N) m, wrapped
+    y: np.ndarray  # (F, N) m
+    aggregate_id: np.ndarray  # (F, N)
+    deposited: np.ndarray  # (F, N)
+    image_x: np.ndarray  # (F, N)
+    bond_time: np.ndarray  # (N,) s
+    counters: dict[str, int]
 
 
 def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_time, thermal_energy_scale=1.0):
@@ -97,6 +121,8 @@ def config_digest(config: RunConfig) -> str:
     text = json.dumps(config.to_dict(), sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
+
+_COUNTER_NAMES = engine_state.COUNTER_NAMES
 
 _FAULTS = {
     faults.FAULT_NONFINITE_FORCE: "non-finite force",
@@ -165,12 +191,12 @@ class _Progress:
 
 
 def _write_checkpoint(path: Path, digest: str, frame: int, t: float, x, y, label, mobile,
-                      xs, ys, ids, dep, counters, bond_time) -> None:
+                      xs, ys, ids, dep, counters, bond_time, img) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     with open(tmp, "wb") as handle:
         np.savez(handle, version=CHECKPOINT_VERSION, digest=digest, frame=frame, t=t, x=x, y=y,
                  label=label, mobile=mobile, xs=xs[: frame + 1], ys=ys[: frame + 1], ids=ids[: frame + 1],
-                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time)
+                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1])
     os.replace(tmp, path)
 
 
@@ -186,7 +212,8 @@ def _read_checkpoint(path: Path, digest: str):
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
              progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
-             threads: int = 1, thermal_energy_scale: float = 1.0) -> Trajectory:
+             threads: int = 1, initial: Continuation | None = None,
+             thermal_energy_scale: float = 1.0) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -206,21 +233,27 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         Default 1: on a machine whose cores are busy with other jobs (parallel Snakemake
         jobs), a thread that waits for a core stalls every parallel region, and 2 threads
         then run several times slower than 1.
+    initial : Continuation, optional
+        Extend a finished run: its frames are kept and the run goes on from the last one
+        to ``numerics.duration`` (the frame times continue the run's own grid).
     thermal_energy_scale : float
         Brownian mode only, for tests of the zero-temperature limit: multiplies kT in the
         noise and in the barrier's splitting probabilities (the temperature itself, which
         also sets the Debye length, is refused outside 273-373 K).  1 is physics.
     """
     started = wallclock.perf_counter()
-    state = make_initial_state(config)
+    state = make_initial_state(config) if initial is None else initial.state
     periodic = config.domain.side_boundary == "periodic"
     check_initial_state(state, periodic)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
+    if initial is not None:
+        times = np.concatenate([initial.times, times[times > initial.times[-1] + 1e-9 * config.numerics.frame_interval]])
     xs = np.empty((times.size, n))
     ys = np.empty((times.size, n))
     ids = np.empty((times.size, n), np.int32)
     dep = np.empty((times.size, n), np.int8)
+    img = np.zeros((times.size, n), np.int32)
     x = state.x.astype(np.float64).copy()
     y = state.y.astype(np.float64).copy()
     label = np.arange(n, dtype=np.int64)
@@ -236,12 +269,25 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         x, y, label, mobile = saved["x"], saved["y"], saved["label"], saved["mobile"].astype(np.bool_)
         xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
         ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
+        img[: first + 1] = saved["img"]
         counters[: saved["counters"].size] = saved["counters"]
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
+    elif initial is not None:
+        first = initial.times.size - 1
+        xs[: first + 1], ys[: first + 1], ids[: first + 1] = initial.x, initial.y, initial.aggregate_id
+        dep[: first + 1], img[: first + 1] = initial.deposited, initial.image_x
+        x = initial.x[-1] + initial.image_x[-1] * state.box_width
+        y = initial.y[-1].astype(np.float64).copy()
+        label = initial.aggregate_id[-1].astype(np.int64)
+        mobile = initial.deposited[-1] == 0  # every member of a cluster carries its root's flag
+        bond_time = initial.bond_time.astype(np.float64).copy()
+        counters = np.array([initial.counters.get(name, 0) for name in _COUNTER_NAMES], np.int64)
+        log.info("continuing from t = %.6g s", times[first])
     else:
         xs[0] = np.mod(x, state.box_width) if periodic else x
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
+        img[0] = np.floor_divide(x, state.box_width) if periodic else 0
     params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time, thermal_energy_scale)
     integrator = brownian.advance if config.physics.brownian else heun.advance
     fault = np.zeros(5)
@@ -257,11 +303,12 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
                 _raise_fault(status, fault)
             xs[k] = np.mod(x, state.box_width) if periodic else x
             ys[k], ids[k], dep[k] = y, label, ~mobile[label]
+            img[k] = np.floor_divide(x, state.box_width) if periodic else 0
             clusters = np.unique(label).size
             bar.update(float(times[k]), f"{clusters} clusters, {int(counters[0])} steps")
             if checkpoint is not None and wallclock.perf_counter() - last_checkpoint > config.numerics.checkpoint_interval:
                 _write_checkpoint(checkpoint, digest, k, float(times[k]), x, y, label, mobile, xs, ys, ids, dep,
-                                  counters, bond_time)
+                                  counters, bond_time, img)
                 last_checkpoint = wallclock.perf_counter()
     finally:
         bar.close()
@@ -269,4 +316,5 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         checkpoint.unlink()
     names = engine_state.COUNTER_NAMES
     return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
-                      wallclock.perf_counter() - started, params.inner_gap if config.physics.brownian else math.nan)
+                      wallclock.perf_counter() - started,
+                      inner_gap=params.inner_gap if config.physics.brownian else math.nan, image_x=img)
