@@ -77,7 +77,7 @@ def test_free_diffusion_msd_is_4Dt():
 
 def test_doublet_rotates_with_its_rotational_drag(tmp_path):
     # 200 touching 1 um doublets, far apart, bonded at the first step (a strong van der
-    # Waals attraction, A = 1e-18 J: capture probability 0.9999 from the inner gap, held
+    # Waals attraction, A = 1e-18 J: capture probability 0.99998 from the inner gap, held
     # by a Born wall of 1e4 N/m);
     # the orientation angle diffuses with D_r = kT / xi, xi = 2 (zeta a^2 + pi mu d^3)
     # about the drag centre (free draining, the engine's own drag model)
@@ -92,7 +92,7 @@ def test_doublet_rotates_with_its_rotational_drag(tmp_path):
                        "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d,
                                      "min_initial_gap": 0.0, "initial_state_csv": _csv(tmp_path, x, y, np.full(2 * k, d))},
                        "domain": {"box_width": width, "box_height": 300e-6},
-                       "numerics": {"brownian_time_step": 1e-4, "duration": 0.2, "frame_interval": 2e-3}})
+                       "numerics": {"brownian_time_step": 1e-5, "duration": 0.2, "frame_interval": 2e-3}})
     traj = simulate(cfg, progress=False)
     assert (traj.aggregate_id[1] == np.repeat(np.arange(0, 2 * k, 2), 2)).all()  # every doublet formed, no more
     dx = traj.x[:, 1::2] - traj.x[:, ::2]

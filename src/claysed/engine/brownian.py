@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 
 import numba
+import numpy as np
 
 from claysed.engine.barrier import capture_probability
 from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
@@ -68,10 +69,28 @@ def brownian_move(b, p, w, dt, step, singletons):
 
 
 @numba.njit(cache=True)
-def _gap(b, i, j, p):
-    dx = min_image(b.x[j] - b.x[i], p.box_w, p.periodic)
-    dy = b.y[j] - b.y[i]
-    return math.sqrt(dx * dx + dy * dy) - b.radius[i] - b.radius[j]
+def _gap(x, y, radius, i, j, p):
+    dx = min_image(x[j] - x[i], p.box_w, p.periodic)
+    dy = y[j] - y[i]
+    return math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j]
+
+
+@numba.njit(cache=True)
+def _entered(b, p, w, i, j, dt, u):
+    """Did the pair reach the inner gap during the step?  Yes if its gap ends inside;
+    if it starts and ends outside, with the Brownian-bridge probability
+    exp(-(g0 - h_q)(g1 - h_q) / (D dt)) that the path dipped inside between (D: the pair's
+    relative diffusivity along the line of centres, kT times the summed mobilities),
+    decided by the uniform u."""
+    g1 = _gap(b.x, b.y, b.radius, i, j, p)
+    if g1 < p.inner_gap:
+        return True
+    g0 = _gap(w.xp, w.yp, b.radius, i, j, p)
+    if g0 < p.inner_gap:  # left the zone during the step (after a release): no entry
+        return False
+    diffusion = p.kT * (w.rig.mobility[i] + w.rig.mobility[j]) * dt
+    exponent = (g0 - p.inner_gap) * (g1 - p.inner_gap) / diffusion if diffusion > 0.0 else np.inf
+    return exponent < 40.0 and u < math.exp(-exponent)
 
 
 @numba.njit(cache=True)
@@ -91,29 +110,32 @@ def _capture(b, p, i, j, t, counters, fault):
 
 
 @numba.njit(cache=True)
-def barrier_decisions(b, p, nl, t, step, counters, fault):
-    """Every listed pair of two clusters (not both deposited) that ended the step inside
-    the inner gap: captured with the splitting probability (bonding mode), else put at the
-    release gap.  Pairs are taken in list order.  Returns (status, any capture)."""
+def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
+    """Every listed pair of two clusters (not both deposited) that reached the inner gap
+    in the step (:func:`_entered`): captured with the splitting probability (bonding
+    mode); else it reached the release gap before the capture gap, and is put there if
+    it ended closer.  Pairs are taken in list order.  Returns (status, any capture)."""
     captured = False
     for i in range(b.x.size):
         for k in range(nl.start[i], nl.start[i + 1]):
             j = nl.idx[k]
             if b.label[i] == b.label[j] or not (b.mobile[b.label[i]] or b.mobile[b.label[j]]):
                 continue
-            if _gap(b, i, j, p) >= p.inner_gap:
+            u_capture, u_bridge, _, _ = uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)
+            if not _entered(b, p, w, i, j, dt, u_bridge):
                 continue
             prob = 0.0
             if p.bonding:
                 prob = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap,
                                            p.inner_gap, p.release_gap, p)
-            if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
+            if u_capture < prob:
                 status = _capture(b, p, i, j, t, counters, fault)
                 if status != OK:
                     return status, captured
                 captured = True
-            else:
-                close_to_gap(b, i, j, p.release_gap, p)
+            else:  # it reached the release gap first: put it there unless it is further out
+                if _gap(b.x, b.y, b.radius, i, j, p) < p.release_gap:
+                    close_to_gap(b, i, j, p.release_gap, p)
                 counters[C_BARRIER_ESCAPES] += 1
     return OK, captured
 
@@ -155,11 +177,13 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         cluster_velocities(b, b.x, b.y, r, singletons)
         dt = p.dt_brownian if t_end - t > 1.000001 * p.dt_brownian else t_end - t
         step = counters[C_STEPS]
+        w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions
+        w.yp[:] = b.y
         brownian_move(b, p, w, dt, step, singletons)
         t = t + dt if dt < t_end - t else t_end
         steps += 1
         counters[C_STEPS] += 1
-        status, captured = barrier_decisions(b, p, nl, t, step, counters, fault)
+        status, captured = barrier_decisions(b, p, w, nl, t, dt, step, counters, fault)
         if status != OK:
             return status, t
         if captured:
