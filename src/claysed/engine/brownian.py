@@ -26,25 +26,28 @@ from claysed.engine.barrier import capture_probability
 from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
 from claysed.engine.clusters import close_to_gap, cluster_geometry, cluster_velocities, merge_clusters
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
-from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list
+from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
-from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, normals4, uniforms4
+from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, uniforms4
 from claysed.engine.state import C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS
 from claysed.engine.walls import enforce_walls, external_forces
 
 
 @numba.njit(cache=True)
-def _cluster_kicks(b, p, r, q, dt, step):
+def _cluster_kicks(b, p, r, q, dt, step, singletons):
     """Per mobile cluster root c: translation (q.cfx, q.cfy, m) and rotation q.ctq (rad)
     of one Euler-Maruyama step from the net force and torque in r."""
     for c in range(b.x.size):
         if b.label[c] != c or not b.mobile[c]:
             continue
-        n1, n2, n3, _ = normals4(p.seed, step, c, STREAM_MOTION)
+        n1, n2 = normal_pair(p.seed, step, c, STREAM_MOTION)
         s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
         q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
         q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
-        q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
+        q.ctq[c] = 0.0
+        if not singletons:  # a sphere's own turn moves nothing
+            n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
+            q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
 
 
 @numba.njit(cache=True)
@@ -52,7 +55,7 @@ def brownian_move(b, p, w, dt, step, singletons):
     """Move every mobile cluster rigidly by its kick (a sphere's own turn moves nothing),
     then reflect the clusters that crossed a wall."""
     r, q = w.rig, w.rig_p
-    _cluster_kicks(b, p, r, q, dt, step)
+    _cluster_kicks(b, p, r, q, dt, step, singletons)
     for i in range(b.x.size):
         c = b.label[i]
         if not b.mobile[c]:
@@ -76,12 +79,12 @@ def _gap(x, y, radius, i, j, p):
 
 
 @numba.njit(cache=True)
-def _entered(b, p, w, i, j, dt, u):
+def _entered(b, p, w, i, j, dt, step):
     """Did the pair reach the inner gap during the step?  Yes if its gap ends inside;
     if it starts and ends outside, with the Brownian-bridge probability
     exp(-(g0 - h_q)(g1 - h_q) / (D dt)) that the path dipped inside between (D: the pair's
-    relative diffusivity along the line of centres, kT times the summed mobilities),
-    decided by the uniform u."""
+    relative diffusivity along the line of centres, kT times the summed mobilities).
+    Random numbers are drawn only for pairs that may have entered."""
     g1 = _gap(b.x, b.y, b.radius, i, j, p)
     if g1 < p.inner_gap:
         return True
@@ -90,7 +93,20 @@ def _entered(b, p, w, i, j, dt, u):
         return False
     diffusion = p.kT * (w.rig.mobility[i] + w.rig.mobility[j]) * dt
     exponent = (g0 - p.inner_gap) * (g1 - p.inner_gap) / diffusion if diffusion > 0.0 else np.inf
-    return exponent < 40.0 and u < math.exp(-exponent)
+    return exponent < 40.0 and uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[1] < math.exp(-exponent)
+
+
+@numba.njit(cache=True)
+def _capture_probability(b, p, w, i, j):
+    """The pair's splitting probability, computed once per particle pair and kept in
+    w.splitting (it depends only on the two radii and potentials)."""
+    key = i * b.x.size + j
+    if key in w.splitting:
+        return w.splitting[key]
+    prob = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap, p.inner_gap,
+                               p.release_gap, p)
+    w.splitting[key] = prob
+    return prob
 
 
 @numba.njit(cache=True)
@@ -110,33 +126,48 @@ def _capture(b, p, i, j, t, counters, fault):
 
 
 @numba.njit(cache=True)
+def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic):
+    """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
+    ends below ``reach``: the only pairs that may have reached the inner gap (one pass
+    over plain arrays; the decisions then look at these few)."""
+    out = np.empty(idx.size, np.int64)
+    count = 0
+    for i in range(x.size):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            if label[i] == label[j] or not (mobile[label[i]] or mobile[label[j]]):
+                continue
+            dx = min_image(x[j] - x[i], box_w, periodic)
+            dy = y[j] - y[i]
+            if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
+                out[count] = t
+                count += 1
+    return out[:count]
+
+
+@numba.njit(cache=True)
 def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
     """Every listed pair of two clusters (not both deposited) that reached the inner gap
     in the step (:func:`_entered`): captured with the splitting probability (bonding
     mode); else it reached the release gap before the capture gap, and is put there if
     it ended closer.  Pairs are taken in list order.  Returns (status, any capture)."""
     captured = False
-    for i in range(b.x.size):
-        for k in range(nl.start[i], nl.start[i + 1]):
-            j = nl.idx[k]
-            if b.label[i] == b.label[j] or not (b.mobile[b.label[i]] or b.mobile[b.label[j]]):
-                continue
-            u_capture, u_bridge, _, _ = uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)
-            if not _entered(b, p, w, i, j, dt, u_bridge):
-                continue
-            prob = 0.0
-            if p.bonding:
-                prob = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap,
-                                           p.inner_gap, p.release_gap, p)
-            if u_capture < prob:
-                status = _capture(b, p, i, j, t, counters, fault)
-                if status != OK:
-                    return status, captured
-                captured = True
-            else:  # it reached the release gap first: put it there unless it is further out
-                if _gap(b.x, b.y, b.radius, i, j, p) < p.release_gap:
-                    close_to_gap(b, i, j, p.release_gap, p)
-                counters[C_BARRIER_ESCAPES] += 1
+    near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, p.inner_gap + p.release_gap,
+                       p.box_w, p.periodic)
+    for k in near:
+        i, j = pair_of(nl.start, nl.idx, k)
+        if b.label[i] == b.label[j] or not _entered(b, p, w, i, j, dt, step):  # merged by an earlier decision
+            continue
+        prob = _capture_probability(b, p, w, i, j) if p.bonding else 0.0
+        if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
+            status = _capture(b, p, i, j, t, counters, fault)
+            if status != OK:
+                return status, captured
+            captured = True
+        else:  # it reached the release gap first: put it there unless it is further out
+            if _gap(b.x, b.y, b.radius, i, j, p) < p.release_gap:
+                close_to_gap(b, i, j, p.release_gap, p)
+            counters[C_BARRIER_ESCAPES] += 1
     return OK, captured
 
 

@@ -23,8 +23,9 @@ _S32 = np.uint64(32)
 _S11 = np.uint64(11)
 
 # purposes: the third counter word, so that different uses never share a block
-STREAM_MOTION = 0  # translational and rotational noise of a cluster
+STREAM_MOTION = 0  # translational noise: one block serves clusters 2k and 2k + 1
 STREAM_DECISION = 1  # the uniforms of a pair's barrier decision
+STREAM_ROTATION = 2  # rotational noise of a multi-particle cluster
 
 
 @numba.njit(cache=True)
@@ -71,3 +72,14 @@ def normals4(seed, step, index, stream):
     r0, r1 = math.sqrt(-2.0 * math.log(u0)), math.sqrt(-2.0 * math.log(u2))
     return (r0 * math.cos(2.0 * math.pi * u1), r0 * math.sin(2.0 * math.pi * u1),
             r1 * math.cos(2.0 * math.pi * u3), r1 * math.sin(2.0 * math.pi * u3))
+
+
+@numba.njit(cache=True)
+def normal_pair(seed, step, index, stream):
+    """Two independent standard normals for (seed, step, index, stream): half of the
+    Philox block of index // 2 (Box-Muller on its uniforms 0, 1 or 2, 3), so that two
+    indices share one block."""
+    u = uniforms4(seed, step, index >> 1, stream)
+    u0, u1 = (u[0], u[1]) if index & 1 == 0 else (u[2], u[3])
+    radius = math.sqrt(-2.0 * math.log(u0))
+    return radius * math.cos(2.0 * math.pi * u1), radius * math.sin(2.0 * math.pi * u1)

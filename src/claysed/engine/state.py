@@ -167,7 +167,11 @@ class Work(NamedTuple):
     xp: np.ndarray  # m, predicted positions
     yp: np.ndarray
     push: np.ndarray  # float64[4 n], wall overlaps per cluster
+    splitting: object  # numba typed Dict int64 -> float64: Brownian capture probability per pair i n + j
 
 
 def new_work(n: int) -> Work:
-    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n))
+    from numba import typed, types
+
+    splitting = typed.Dict.empty(key_type=types.int64, value_type=types.float64)
+    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n), splitting)
