@@ -11,6 +11,7 @@ from snakemake.utils import Paramspace, validate
 
 from claysed.analysis.experimental import CLAIMS_SUFFIX, load_experimental
 from claysed.engine import load_config
+from claysed.engine.run import preflight
 from claysed.engine.config import EXPONENT_NUMBER
 from claysed.errors import ConfigError, describe_schema_error
 
@@ -173,7 +174,10 @@ def _run_config(point, seed):
     raw["seed"] = int(seed)
     try:
         # the engine's own validation; its dict has every key with the engine's types
-        return _sorted_plain(load_config(raw).to_dict())
+        config = load_config(raw)
+        if config.physics.brownian:  # the inner gap and the method's limits, before any job
+            preflight(config)
+        return _sorted_plain(config.to_dict())
     except ConfigError as error:
         refuse(f"simulation (grid point {point}, seed {seed}): {error}")
 

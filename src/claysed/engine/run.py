@@ -106,6 +106,17 @@ def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_tim
     return params, bodies, engine_state.new_work(state.radius.size), debye
 
 
+def preflight(config: RunConfig) -> None:
+    """Every check that needs the initial state, done without running: the initial
+    positions, and in Brownian mode the inner gap and the method's limits
+    (:func:`claysed.engine.barrier.inner_gap`).  Raises ConfigError naming the key."""
+    state = make_initial_state(config)
+    check_initial_state(state, config.domain.side_boundary == "periodic")
+    if config.physics.brownian:
+        n = state.radius.size
+        _setup(config, state, state.x.copy(), state.y.copy(), np.arange(n), np.ones(n, np.bool_), np.full(n, np.nan))
+
+
 def frame_times(duration: float, interval: float) -> np.ndarray:
     """0, interval, 2 interval, ..., ending exactly at ``duration``."""
     count = int(math.floor(duration / interval * (1 + 1e-12)))
