@@ -175,7 +175,9 @@ def _run_config(point, seed):
     try:
         # the engine's own validation; its dict has every key with the engine's types
         config = load_config(raw)
-        if config.physics.brownian:  # the inner gap and the method's limits, before any job
+        if (
+            config.physics.brownian
+        ):  # the inner gap and the method's limits, before any job
             preflight(config)
         return _sorted_plain(config.to_dict())
     except ConfigError as error:
