@@ -289,3 +289,55 @@ def test_brownian_resume_after_a_crash_is_bit_identical(tmp_path, monkeypatch):
     for name in ("x", "y", "aggregate_id", "bond_time"):
         assert np.array_equal(getattr(whole, name), getattr(resumed, name), equal_nan=True), name
     assert resumed.counters == whole.counters
+
+
+def _mean_escape_time(r, psi, ionic_strength, hamaker, h0, h_c, h_b):
+    """Mean first-passage time (s) from gap h0 to h_b with a reflecting gap h_c < h0: the
+    radial problem in a plane with the free-draining relative diffusivity D = 2 kT/zeta,
+    T = int_h0^hb e^U(s)/(r(s) D) int_hc^s r e^-U dr ds (../shared/BROWNIAN.md section 2),
+    by nested scipy quadrature of the public claysed.forces energy."""
+    debye = float(electrolyte.debye_length(ionic_strength))
+
+    def u(h):
+        return forces.net_energy(h, r, r, psi, psi, debye, hamaker) / KT
+
+    diffusivity = 2 * KT / (3 * np.pi * MU * 2 * r)
+
+    def inner(s):
+        return integrate.quad(lambda h: (2 * r + h) * np.exp(-u(h)), h_c, s, limit=200)[0]
+
+    return integrate.quad(lambda s: np.exp(u(s)) / ((2 * r + s) * diffusivity) * inner(s), h0, h_b, limit=200)[0]
+
+
+def test_secondary_minimum_escape_time_matches_the_first_passage_quadrature(tmp_path):
+    # 500 pairs of 0.5 um spheres at 1 mM, 30 mV, A = 1e-19 J: a 2.9 kT secondary well at
+    # a 49.7 nm gap, resolved by the step (dt = 0.5 us: inner gap 26 nm, where U is 7 kT
+    # above the well bottom, so the zone acts as the reflecting inner wall).  Each pair
+    # starts at the well bottom; its escape time is the first frame with a gap > 100 nm.
+    k, d, r, hamaker, psi = 500, 0.5e-6, 0.25e-6, 1e-19, 0.03
+    debye = float(electrolyte.debye_length(0.001))
+    grid = np.geomspace(20e-9, 200e-9, 4001)
+    h0 = float(grid[np.argmin(forces.net_energy(grid, r, r, psi, psi, debye, hamaker))])
+    hb, dt, frame = 100e-9, 5e-7, 4e-6
+    width = 10e-6 * k
+    xc = (np.arange(k) + 0.5) * width / k
+    x = np.column_stack([xc - (r + h0 / 2), xc + (r + h0 / 2)]).ravel()
+    cfg = load_config({"physics": {"brownian": True, "gravity": 0.0, "ionic_strength": 0.001,
+                                   "surface_potential": psi, "hamaker_constant": hamaker},
+                       "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d,
+                                     "initial_state_csv": _csv(tmp_path, x, np.full(2 * k, 50e-6), np.full(2 * k, d))},
+                       "domain": {"box_width": width, "box_height": 100e-6},
+                       "numerics": {"brownian_time_step": dt, "duration": 0.02, "frame_interval": frame}})
+    traj = simulate(cfg, progress=False)
+    assert traj.inner_gap < 30e-9 and traj.counters["barrier_captures"] == 0
+    dx = traj.x[:, 1::2] - traj.x[:, ::2]
+    dx -= width * np.round(dx / width)
+    gap = np.hypot(dx, traj.y[:, 1::2] - traj.y[:, ::2]) - d
+    out = (gap > hb).any(axis=0)
+    assert out.mean() > 0.99  # 20 ms is 10 mean escape times
+    times = traj.times[np.argmax(gap > hb, axis=0)][out]
+    t_ref = _mean_escape_time(r, psi, 0.001, hamaker, h0, traj.inner_gap, hb)
+    sem = times.std() / np.sqrt(times.size)
+    print(f"escape: engine {times.mean() * 1e3:.3f} ms, quadrature {t_ref * 1e3:.3f} ms, sem {sem * 1e3:.3f} ms")
+    # frames every 4 us bias the first passage late by at most a frame
+    assert abs(times.mean() - t_ref) < 4 * sem + frame, (times.mean(), t_ref, sem)
