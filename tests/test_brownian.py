@@ -157,8 +157,9 @@ def _radial_splitting(r1, r2, psi, ionic_strength, hamaker, h0, h_a, h_b):
     return num / den
 
 
-# 0.2 um spheres at 10 mM with A = 1e-20 J: double-layer barriers of none, 2.1 and 6.6 kT
-# near 2-3 nm, 3-D Fuchs W = 0.92, 1.04 and ~6, and only shallow (<= 0.5 kT) outer wells
+# 0.2 um spheres at 10 mM with A = 1e-20 J: double-layer barriers of none, 2.1 and 5.8 kT
+# near 2-3 nm, 3-D Fuchs W = 0.92, 1.04 and 3.8 (benchmarks/brownian_validation.py), and only
+# shallow (<= 0.5 kT) outer wells
 SPLITTING_CASES = [0.010, 0.015, 0.018]
 
 
