@@ -366,6 +366,26 @@ def test_the_presets_exist():
     assert {p.stem for p in PRESETS} >= {"literal", "literal_hhf", "lsa", "eps_r_omitted"}
 
 
+def _check_brownian_grid(config):
+    """The brownian preset runs the paper's grid points that Brownian mode accepts, and
+    leaves out exactly those it refuses (a trap inside the inner gap): checked here by the
+    engine's own preflight at seed 1, so the subset is the method's limit, not a choice."""
+    from claysed.engine.run import preflight
+
+    paper = {"mode": "paper", "ionic_strength": {"values": [0.001, 0.01, 0.1, 1.0], "surface_potential": 0.05},
+             "surface_potential": {"values": [0.05, 0.1, 0.15, 0.2, 0.25], "ionic_strength": 1.0}}
+    kept = set(grid(config["sweeps"]))
+    for ionic, potential in sorted(set(grid(paper)) | kept):
+        raw = copy.deepcopy(config["simulation"])
+        raw["physics"].update(ionic_strength=ionic, surface_potential=potential)
+        raw["seed"] = 1
+        if (ionic, potential) in kept:
+            preflight(load_config(raw))
+        else:
+            with pytest.raises(ConfigError, match="trapped for"):
+                preflight(load_config(raw))
+
+
 @pytest.mark.parametrize("path", PRESETS, ids=lambda p: p.stem)
 def test_preset_loads_and_validates_at_every_grid_point(path):
     from snakemake.utils import validate
@@ -388,6 +408,9 @@ def test_preset_loads_and_validates_at_every_grid_point(path):
         assert getattr(physics, key) == value
     sim = config["simulation"]
     assert (sim["particles"]["diameter_min"], sim["particles"]["diameter_max"]) == (5e-8, 1e-6)
+    if path.stem == "brownian":
+        _check_brownian_grid(config)
+        return
     assert sorted(config["sweeps"]["ionic_strength"]["values"]) == [0.001, 0.01, 0.1, 1.0]
     assert sorted(config["sweeps"]["surface_potential"]["values"]) == [0.05, 0.1, 0.15, 0.2, 0.25]
     expected_model = {"literal": "paper_eq1", "literal_hhf": "hhf", "lsa": "lsa",
