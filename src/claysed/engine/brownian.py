@@ -24,7 +24,7 @@ import numpy as np
 
 from claysed.engine.barrier import capture_probability
 from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
-from claysed.engine.clusters import close_to_gap, cluster_geometry, cluster_velocities, merge_clusters
+from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, cluster_velocities, merge_clusters
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
@@ -172,20 +172,12 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
 
 
 @numba.njit(cache=True)
-def _singletons(label):
-    for i in range(label.size):
-        if label[i] != i:
-            return False
-    return True
-
-
-@numba.njit(cache=True)
 def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     """Integrate bodies ``b`` from ``t`` to ``t_end`` (s) with Brownian motion, or until a
     fault or ``max_steps`` steps; arguments as :func:`claysed.engine.heun.advance`.
     The step index of the random numbers is counters[C_STEPS], carried by checkpoints."""
     r, half_skin_sq = w.rig, (0.5 * p.skin) ** 2
-    singletons = _singletons(b.label)
+    singletons = all_single(b.label)
     nl = neighbour_list(b, p)
     counters[C_REBUILDS] += 1
     steps, stale = 0, False

@@ -17,6 +17,15 @@ from claysed.engine.neighbours import min_image
 
 
 @numba.njit(cache=True)
+def all_single(label):
+    """True while no two particles are bonded (every cluster is its own particle)."""
+    for i in range(label.size):
+        if label[i] != i:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
 def _singleton_geometry(b, r):
     for i in range(b.x.size):
         r.czeta[i] = b.zeta[i]

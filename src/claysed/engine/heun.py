@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from claysed.engine.bonds import apply_captures, deposit
-from claysed.engine.clusters import cluster_geometry, cluster_velocities, member_velocities, move_clusters
+from claysed.engine.clusters import all_single, cluster_geometry, cluster_velocities, member_velocities, move_clusters
 from claysed.engine.euler import euler_clusters, euler_singletons
 from claysed.engine.faults import (FAULT_BORN_PENETRATION, FAULT_STEP_COLLAPSE, FAULT_STEP_LIMIT, NO_PARTICLE, OK,
                                    WALL_FLOOR, check_domain, check_finite, record)
@@ -163,21 +163,13 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
 
 
 @numba.njit(cache=True)
-def _singletons(label):
-    for i in range(label.size):
-        if label[i] != i:
-            return False
-    return True
-
-
-@numba.njit(cache=True)
 def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     """Integrate bodies ``b`` from time ``t`` to ``t_end`` (s), or until a fault or
     ``max_steps`` steps.  ``counters`` (state.C_*) accumulates; ``fault`` receives the
     fault record.  ``bounds`` splits the pair-force rows into parallel chunks (one chunk:
     serial); the result does not depend on it.  Returns (status, time reached)."""
     r, fixed, half_skin_sq = w.rig, p.dt_fixed > 0.0, (0.5 * p.skin) ** 2
-    singletons = _singletons(b.label)  # no bonds yet: the cheap paths of the cluster kernels
+    singletons = all_single(b.label)  # no bonds yet: the cheap paths of the cluster kernels
     nl = neighbour_list(b, p)
     counters[C_REBUILDS] += 1
     steps, stale, mobility_ok, moved_sq = 0, False, False, -1.0
