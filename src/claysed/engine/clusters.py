@@ -45,11 +45,10 @@ def cluster_geometry(b, x, y, r, singletons):
         return
     n, label, zeta = x.size, b.label, b.zeta
     czeta, cx, cy, cxi = r.czeta, r.cx, r.cy, r.cxi
-    for i in range(n):
-        czeta[i] = 0.0
-        cx[i] = 0.0
-        cy[i] = 0.0
-        cxi[i] = 0.0
+    czeta[:] = 0.0
+    cx[:] = 0.0
+    cy[:] = 0.0
+    cxi[:] = 0.0
     for i in range(n):
         c = label[i]
         czeta[c] += zeta[i]
@@ -83,10 +82,9 @@ def cluster_velocities(b, x, y, r, singletons):
             cfy[i] = fy[i]
             ctq[i] = 0.0
     else:
-        for i in range(n):
-            cfx[i] = 0.0
-            cfy[i] = 0.0
-            ctq[i] = 0.0
+        cfx[:] = 0.0
+        cfy[:] = 0.0
+        ctq[:] = 0.0
         for i in range(n):
             c = label[i]
             cfx[c] += fx[i]
