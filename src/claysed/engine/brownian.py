@@ -79,21 +79,22 @@ def _gap(x, y, radius, i, j, p):
 
 
 @numba.njit(cache=True)
-def _entered(b, p, w, i, j, dt, step):
-    """Did the pair reach the inner gap during the step?  Yes if its gap ends inside;
-    if it starts and ends outside, with the Brownian-bridge probability
+def _entered(x, y, x0, y0, radius, mobility, i, j, dt, step, p):
+    """Did the pair reach the inner gap during the step (from x0, y0 to x, y)?  Yes if its
+    gap ends inside; if it starts and ends outside, with the Brownian-bridge probability
     exp(-(g0 - h_q)(g1 - h_q) / (D dt)) that the path dipped inside between (D: the pair's
     relative diffusivity along the line of centres, kT times the summed mobilities).
-    Random numbers are drawn only for pairs that may have entered."""
-    g1 = _gap(b.x, b.y, b.radius, i, j, p)
+    Random numbers are drawn only for pairs that may have entered.  (Arrays, not the
+    records: this runs for every candidate pair of every step.)"""
+    g1 = _gap(x, y, radius, i, j, p)
     if g1 < p.inner_gap:
         return True
-    g0 = _gap(w.xp, w.yp, b.radius, i, j, p)
+    g0 = _gap(x0, y0, radius, i, j, p)
     if g0 < p.inner_gap:  # left the zone during the step (after a release): no entry
         return False
-    diffusion = p.kT * (w.rig.mobility[i] + w.rig.mobility[j]) * dt
+    diffusion = p.kT * (mobility[i] + mobility[j]) * dt
     exponent = (g0 - p.inner_gap) * (g1 - p.inner_gap) / diffusion if diffusion > 0.0 else np.inf
-    return exponent < 40.0 and uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[1] < math.exp(-exponent)
+    return exponent < 40.0 and uniforms4(p.seed, step, i * x.size + j, STREAM_DECISION)[1] < math.exp(-exponent)
 
 
 @numba.njit(cache=True)
@@ -156,7 +157,9 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
                        p.box_w, p.periodic)
     for k in near:
         i, j = pair_of(nl.start, nl.idx, k)
-        if b.label[i] == b.label[j] or not _entered(b, p, w, i, j, dt, step):  # merged by an earlier decision
+        if b.label[i] == b.label[j]:  # merged by an earlier decision of this step
+            continue
+        if not _entered(b.x, b.y, w.xp, w.yp, b.radius, w.rig.mobility, i, j, dt, step, p):
             continue
         prob = _capture_probability(b, p, w, i, j) if p.bonding else 0.0
         if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
