@@ -58,3 +58,53 @@ def test_cli_accepts_exponent_numbers_in_file_and_set(tmp_path):
     with xr.open_dataset(out, decode_times=False) as ds:
         assert ds.attrs["physics.ionic_strength"] == 0.001
         assert ds.attrs["particles.diameter_min"] == 5e-7
+
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+def test_print_config_is_the_complete_default_run_config():
+    done = subprocess.run([*CLI, "--print-config"], capture_output=True, text=True, check=True)
+    printed = yaml.safe_load(done.stdout)
+    from claysed.engine import RunConfig
+
+    assert printed == RunConfig().to_dict()  # every key, the engine's own defaults
+    assert load_config(printed) == RunConfig()
+
+
+def test_print_config_applies_the_file_and_set(tmp_path):
+    cfg = tmp_path / "run.yaml"
+    cfg.write_text("physics: {ionic_strength: 0.01}\n")
+    done = subprocess.run([*CLI, str(cfg), "--set", "seed=4", "--print-config"],
+                          capture_output=True, text=True, check=True)
+    printed = yaml.safe_load(done.stdout)
+    assert printed["physics"]["ionic_strength"] == 0.01 and printed["seed"] == 4
+    assert printed["numerics"]["duration"] == 7.0  # the rest: defaults
+
+
+def test_example_run_config_holds_the_defaults_and_runs(tmp_path):
+    from claysed.engine import RunConfig
+
+    example = ROOT / "config/run.yaml"
+    assert load_config(example) == RunConfig()  # the commented example stays in step
+    out = tmp_path / "t.nc"
+    done = subprocess.run([*CLI, str(example), "-o", str(out), "--quiet",
+                           "--set", "particles.num_particles=20", "--set", "numerics.duration=0.2"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    import xarray as xr
+
+    with xr.open_dataset(out, decode_times=False) as ds:
+        assert ds.sizes["particle"] == 20 and float(ds["time"][-1]) == pytest.approx(0.2)
+
+
+def test_study_config_is_refused_with_a_pointer_to_a_run_config(tmp_path):
+    done = subprocess.run([*CLI, str(ROOT / "config/config.yaml"), "-o", str(tmp_path / "t.nc")],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert "is a study config for snakemake" in done.stderr and "config/run.yaml" in done.stderr
+
+
+def test_missing_output_is_refused():
+    done = subprocess.run([*CLI, str(ROOT / "config/run.yaml")], capture_output=True, text=True)
+    assert done.returncode == 2 and "-o OUTPUT" in done.stderr

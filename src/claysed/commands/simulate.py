@@ -14,9 +14,13 @@ def add_parser(subparsers) -> None:
         description="Run one DEM simulation described by a YAML config (sections physics, particles, "
         "domain, numerics, and seed; see docs/engine.md) and write the trajectory as netCDF.",
     )
-    parser.add_argument("config", type=Path, help="run config (YAML)")
-    parser.add_argument("-o", "--output", type=Path, required=True,
+    parser.add_argument("config", type=Path, nargs="?", default=None,
+                        help="run config (YAML; example: config/run.yaml)")
+    parser.add_argument("-o", "--output", type=Path, default=None,
                         help="trajectory file to write (.nc); its directory is created if missing")
+    parser.add_argument("--print-config", action="store_true",
+                        help="print the complete run config (every key; the defaults without CONFIG, else CONFIG "
+                        "with --set applied) as YAML and exit without running")
     parser.add_argument("--checkpoint", type=Path, default=None,
                         help="checkpoint file (default: OUTPUT with suffix .checkpoint.npz)")
     parser.add_argument("--resume", action="store_true", help="continue from the checkpoint if it exists")
@@ -78,23 +82,48 @@ def _apply_overrides(raw: dict, overrides: list[str]) -> dict:
     return raw
 
 
+# top-level keys of the study config (config/config.yaml, read by Snakemake), not of a run
+_STUDY_KEYS = {"simulation", "sweeps", "seeds", "force_study", "analysis", "figures", "reproduction"}
+
+
+def _read_run_config(path: Path) -> dict:
+    import yaml
+
+    from claysed.engine.config import yaml_error_message
+    from claysed.errors import ConfigError
+
+    if not path.is_file():
+        raise ConfigError(f"config file {str(path)!r} does not exist")
+    try:
+        raw = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as error:
+        raise ConfigError(yaml_error_message(path, error)) from None
+    if not isinstance(raw, dict):
+        raise ConfigError(f"config file {str(path)!r} must hold a mapping")
+    if _STUDY_KEYS & set(raw):
+        raise ConfigError(
+            f"config file {str(path)!r} is a study config for snakemake (it has "
+            f"{', '.join(sorted(_STUDY_KEYS & set(raw)))}); a run config has the sections physics, particles, "
+            "domain, numerics and seed: see config/run.yaml or `claysed simulate --print-config`")
+    return raw
+
+
 def run(args: argparse.Namespace) -> int:
     import yaml
 
     from claysed.engine import simulate
-    from claysed.engine.config import load_config, yaml_error_message
+    from claysed.engine.config import load_config
     from claysed.engine.output import to_dataset, write_netcdf
     from claysed.errors import ConfigError
 
-    if not args.config.is_file():
-        raise ConfigError(f"config file {str(args.config)!r} does not exist")
-    try:
-        raw = yaml.safe_load(args.config.read_text()) or {}
-    except yaml.YAMLError as error:
-        raise ConfigError(yaml_error_message(args.config, error)) from None
-    if not isinstance(raw, dict):
-        raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
+    raw = {} if args.config is None else _read_run_config(args.config)
     config = load_config(_apply_overrides(raw, args.set))
+    if args.print_config:
+        sys.stdout.write(yaml.safe_dump(config.to_dict(), sort_keys=False))
+        return 0
+    if args.config is None or args.output is None:
+        raise ConfigError("claysed simulate needs a run config and -o OUTPUT (or --print-config); "
+                          "example: claysed simulate config/run.yaml -o trajectory.nc")
     checkpoint = args.checkpoint or args.output.with_suffix(".checkpoint.npz")
     _check_writable(args.output, "output")
     _check_writable(checkpoint, "checkpoint")
