@@ -42,7 +42,7 @@ def test_exponent_numbers_without_a_dot_are_numbers():
     assert raw["physics"]["ionic_strength"] == "1e-3"
     cfg = load_config(raw)
     assert cfg.physics.ionic_strength == 0.001 and cfg.particles.diameter_min == 5e-8
-    with pytest.raises(ConfigError, match=r"physics.ionic_strength must be a number in the allowed range \(0, 10\]"):
+    with pytest.raises(ConfigError, match=r"physics.ionic_strength must be a number in the allowed range \(0, 5\] mol/L"):
         load_config({"physics": {"ionic_strength": "1e-3 M"}})
 
 

@@ -105,6 +105,25 @@ def test_cross_mode_dry_run_job_counts(fresh, tmp_path):
     assert counts["simulate"] == counts["analyse"] == 4 * 5 * 2
 
 
+def test_config_route_accepts_whole_numbers(fresh):
+    # `--config` hands nested values over as strings ("1"); they are read as the schema types
+    counts = planned_jobs(fresh, "--config", "seeds=[1,2]", 'figures={"dpi": 100}',
+                          'simulation={"numerics": {"duration": 2}}')
+    assert counts["simulate"] == 8 * 2
+
+
+@pytest.mark.parametrize("setting, message", [
+    ('sweeps={"surface_potential": {"values": [50]}}',
+     "sweeps.surface_potential.values[0] = 50 V is outside the allowed range [-1, 1] V; "
+     "50 looks like mV: write 0.05 (V)"),
+    ('sweeps={"ionic_strength": {"values": [10]}}', "10 looks like mM: write 0.01 (mol/L)"),
+    ('simulation={"physics": {"ionic_strength": 6}}', "above 5 mol/L the model is not valid"),
+])
+def test_config_route_range_messages_say_units(fresh, setting, message):
+    out = snakemake(fresh, "-n", "--config", setting, check=False)
+    assert "Job stats" not in out and message in out, out[-3000:]
+
+
 def test_number_spelling_does_not_rename_paths(fresh, tmp_path):
     cfg = tmp_path / "spelled.yaml"
     cfg.write_text(

@@ -117,3 +117,13 @@ def debye_length(
         / (number_density_term * strength)
     )
     return _result(value)
+
+
+# The largest ionic strength any claysed input accepts (mol/L), and why.  The Debye length
+# 0.304/sqrt(I) nm is 0.14 nm at 5 mol/L: below the size of a hydrated ion, where the
+# continuum (Poisson-Boltzmann) double layer behind every DLVO law here has no meaning.
+MAX_IONIC_STRENGTH = 5.0
+MAX_IONIC_STRENGTH_REASON = (
+    "above 5 mol/L the model is not valid: the Debye length (0.14 nm at 5 mol/L) is below "
+    "the size of a hydrated ion, so the continuum double layer of the DLVO laws does not hold"
+)

@@ -17,12 +17,15 @@ class SimulationError(ClaysedError, RuntimeError):
     """A run stopped on a numerical fault; the message gives time, particles, quantity."""
 
 
-def describe_schema_error(error) -> str:
+def describe_schema_error(error, root=None) -> str:
     """One line naming the key, the value and what is allowed, for a JSON-schema
     ``ValidationError`` (jsonschema's own message names neither the key nor the range).
 
     ``error`` needs jsonschema's attributes ``validator`` (the failed keyword),
-    ``validator_value``, ``instance``, ``schema`` and ``absolute_path``.
+    ``validator_value``, ``instance``, ``schema`` and ``absolute_path``.  Given the whole
+    schema ``root`` (and the error's ``absolute_schema_path``), a range message also gives
+    the unit, written "[unit]" in the nearest description, and the value a slip of unit
+    most likely meant ("50 looks like mV: write 0.05 (V)").
     """
     path = _json_path(error.absolute_path)
     kind, schema, value = error.validator, error.schema, error.instance
@@ -45,10 +48,48 @@ def describe_schema_error(error) -> str:
     if kind == "enum":
         return f"{name} = {value!r} is not one of {', '.join(map(str, schema['enum']))}"
     if kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
-        return f"{name} = {value!r} is outside the allowed range {_schema_range(schema)}"
+        return _out_of_range(name, value, schema, _unit(root, getattr(error, "absolute_schema_path", ())))
     if kind == "type":
         return f"{name} = {value!r} must be {_schema_allowed(schema)}"
     return f"{name} = {value!r}: {error.message} (allowed: {_schema_allowed(schema)})"
+
+
+def _unit(root, schema_path) -> str:
+    """The unit "[...]" of the deepest description on the way to the failed keyword."""
+    import re
+
+    unit, node = "", root
+    for part in schema_path:
+        if not isinstance(node, (dict, list)):
+            break
+        if isinstance(node, dict):
+            found = re.search(r"\[([^\]]+)\]", str(node.get("description", "")))
+            unit = found[1] if found else unit
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            break
+    return unit
+
+
+def _out_of_range(name, value, schema, unit) -> str:
+    from claysed import electrolyte, quantities
+
+    shown = "" if unit in ("", "1") else f" {unit}"
+    message = f"{name} = {value!r}{shown} is outside the allowed range {_schema_range(schema)}{shown}"
+    if unit == "mol/L" and isinstance(value, (int, float)) and value > electrolyte.MAX_IONIC_STRENGTH:
+        message += f"; {electrolyte.MAX_IONIC_STRENGTH_REASON}"
+
+    def fits(x):
+        ok = True
+        for key, test in (("minimum", x.__ge__), ("maximum", x.__le__),
+                          ("exclusiveMinimum", x.__gt__), ("exclusiveMaximum", x.__lt__)):
+            if key in schema:
+                ok &= bool(test(schema[key]))
+        return ok
+
+    hint = quantities.likely_meant(value, unit, fits) if unit else ""
+    return message + (f"; {hint}" if hint else "")
 
 
 def _json_path(parts) -> str:

@@ -60,3 +60,40 @@ def label(name: str) -> str:
     """Axis label "long name [display unit]" for quantity ``name``."""
     _, long, display, _ = QUANTITIES[name]
     return f"{long} [{display}]"
+
+
+# SI unit -> units a value of it is often typed in by mistake: (name, size in the SI unit,
+# offset).  Used only to suggest what a refused value most likely meant.
+LIKELY_SLIPS: dict[str, tuple[tuple[str, float, float], ...]] = {
+    "V": (("mV", 1e-3, 0.0),),
+    "mol/L": (("mM", 1e-3, 0.0),),
+    "m": (("µm", 1e-6, 0.0), ("nm", 1e-9, 0.0), ("Å", 1e-10, 0.0)),
+    "s": (("ms", 1e-3, 0.0),),
+    "kg m-3": (("g/cm³", 1e3, 0.0),),
+    "Pa s": (("mPa s", 1e-3, 0.0),),
+    "K": (("°C", 1.0, 273.15),),
+}
+
+
+def likely_meant(value: float, unit: str, fits) -> str:
+    """What a value refused as out of range most likely meant, or "".
+
+    ``fits(x) -> bool`` tells whether ``x`` (in ``unit``) lies in the allowed range.  Every
+    unit of :data:`LIKELY_SLIPS` that turns ``value`` into an allowed value is named:
+    ``likely_meant(50, "V", ...)`` is "50 looks like mV: write 0.05 (V)",
+    ``likely_meant(6, "m", ...)`` for a range up to 1e-8 m is
+    "6 looks like nm or Å: write 6e-09 or 6e-10 (m)".
+    """
+    try:
+        value = float(value)
+    except (TypeError, ValueError, OverflowError):
+        return ""
+    names, writes = [], []
+    for name, size, offset in LIKELY_SLIPS.get(unit, ()):
+        converted = float(f"{value * size + offset:.12g}")
+        if fits(converted):
+            names.append(name)
+            writes.append(f"{converted:g}")
+    if not names:
+        return ""
+    return f"{value:g} looks like {' or '.join(names)}: write {' or '.join(writes)} ({unit})"

@@ -13,6 +13,7 @@ from claysed.analysis.experimental import CLAIMS_SUFFIX, load_experimental
 from claysed.engine import load_config
 from claysed.engine.config import EXPONENT_NUMBER
 from claysed.errors import ConfigError, describe_schema_error
+from claysed.schema import coerce_to_schema
 
 
 def refuse(message):
@@ -49,14 +50,19 @@ def _exponent_strings_to_float(node):
     return node
 
 
-config.update(_exponent_strings_to_float(config))
+# `--config` values nested in lists or mappings arrive as strings (seeds=[1,2] is
+# ["1", "2"]): read each as the type the schema asks for (claysed.schema).
+SCHEMA_FILE = "../schemas/config.schema.yaml"
+_SCHEMA = yaml.safe_load(Path(workflow.source_path(SCHEMA_FILE)).read_text())
+config.update(coerce_to_schema(_exponent_strings_to_float(config), _SCHEMA))
 try:
-    validate(config, schema="../schemas/config.schema.yaml")
+    validate(config, schema=SCHEMA_FILE)
 except WorkflowError as error:
-    # jsonschema's message names neither the key nor the range; say both on one line
+    # jsonschema's message names neither the key nor the range; say both on one line,
+    # with the unit and the value a slip of unit most likely meant
     if not hasattr(error.__context__, "validator"):
         raise
-    refuse(describe_schema_error(error.__context__))
+    refuse(describe_schema_error(error.__context__, _SCHEMA))
 
 
 def _sorted_plain(node):

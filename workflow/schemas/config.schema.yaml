@@ -86,7 +86,7 @@ properties:
           ionic_strength:
             description: ionic strengths of a 1:1 salt [mol/L]
             type: array
-            items: {type: number, exclusiveMinimum: 0, maximum: 10}
+            items: {type: number, exclusiveMinimum: 0, maximum: 5}
             minItems: 1
             default: [0.001, 0.01, 0.1, 1.0]
           surface_potential:
@@ -109,7 +109,7 @@ properties:
           critical_ionic_strength:
             description: ionic strengths for the critical potential [mol/L]
             type: array
-            items: {type: number, exclusiveMinimum: 0, maximum: 10}
+            items: {type: number, exclusiveMinimum: 0, maximum: 5}
             default: [0.001, 0.01, 0.1, 0.3, 1.0]
         additionalProperties: false
       born_check:
@@ -145,7 +145,7 @@ properties:
         type: object
         default: {}
         properties:
-          ionic_strength: {description: "ionic strength of a 1:1 salt [mol/L]", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1}
+          ionic_strength: {description: "ionic strength of a 1:1 salt [mol/L]", type: number, exclusiveMinimum: 0, maximum: 5, default: 0.1}
           surface_potential: {description: "surface potential [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
           hamaker_constant: {description: "Hamaker constant [J]", type: number, minimum: 0, maximum: 1.0e-18, default: 3.1e-20}
           temperature: {description: "temperature [K]", type: number, minimum: 273.15, maximum: 373.15, default: 298.15}
@@ -217,7 +217,7 @@ properties:
         type: object
         default: {}
         properties:
-          values: {description: "ionic strengths [mol/L]", type: array, items: {type: number, exclusiveMinimum: 0, maximum: 10}, minItems: 1, default: [0.001, 0.01, 0.1, 1.0]}
+          values: {description: "ionic strengths [mol/L]", type: array, items: {type: number, exclusiveMinimum: 0, maximum: 5}, minItems: 1, default: [0.001, 0.01, 0.1, 1.0]}
           surface_potential: {description: "fixed surface potential of this sweep [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
         additionalProperties: false
       surface_potential:
@@ -225,7 +225,7 @@ properties:
         default: {}
         properties:
           values: {description: "surface potentials [V]", type: array, items: {type: number, minimum: -1, maximum: 1}, minItems: 1, default: [0.05, 0.10, 0.15, 0.20, 0.25]}
-          ionic_strength: {description: "fixed ionic strength of this sweep [mol/L]", type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0}
+          ionic_strength: {description: "fixed ionic strength of this sweep [mol/L]", type: number, exclusiveMinimum: 0, maximum: 5, default: 1.0}
         additionalProperties: false
     additionalProperties: false
   seeds:
@@ -269,7 +269,7 @@ properties:
         type: object
         default: {}
         properties:
-          ionic_strength: {description: "ionic strengths of the rows [mol/L] (grid points)", type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [0.001, 0.1, 1.0]}
+          ionic_strength: {description: "ionic strengths of the rows [mol/L] (grid points)", type: array, items: {type: number, exclusiveMinimum: 0, maximum: 5}, minItems: 1, default: [0.001, 0.1, 1.0]}
           surface_potential: {description: "surface potential of the snapshots [V] (grid point)", type: number, default: 0.05}
           seed: {description: "replicate shown; null = the first seed", type: [integer, "null"], minimum: 0, default: null}
           times: {description: "snapshot times [s] (nearest frame)", type: array, items: {type: number, minimum: 0}, minItems: 1, default: [0.0, 1.0, 3.5, 7.0]}

@@ -21,7 +21,7 @@ from typing import Any, Mapping
 
 import yaml
 
-from claysed import constants, forces
+from claysed import constants, electrolyte, forces, quantities
 from claysed.errors import ConfigError
 
 
@@ -111,7 +111,7 @@ _SECTIONS = {"physics": Physics, "particles": Particles, "domain": Domain, "nume
 
 # key -> (lower, upper, lower inclusive) for every bounded float; units in docs/engine.md
 _RANGES: dict[str, tuple[float, float, bool]] = {
-    "physics.ionic_strength": (0.0, 10.0, False),
+    "physics.ionic_strength": (0.0, electrolyte.MAX_IONIC_STRENGTH, False),
     "physics.surface_potential": (-1.0, 1.0, True),
     "physics.hamaker_constant": (0.0, 1e-18, True),
     "physics.temperature": (273.15, 373.15, True),
@@ -172,11 +172,34 @@ def yaml_error_message(path: str | Path, error: Exception) -> str:
 EXPONENT_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)[eE][+-]?\d+")
 
 
+# why a bound is where it is, added to the message refusing a value beyond it
+_WHY_UPPER = {"physics.ionic_strength": electrolyte.MAX_IONIC_STRENGTH_REASON}
+
+
+def _out_of_range(key: str, value: Any) -> str:
+    """'KEY = VALUE UNIT is outside the allowed range RANGE UNIT', the reason for the bound
+    and the value a slip of unit most likely meant (claysed.quantities.likely_meant)."""
+    from claysed.engine.output import _PARAMETER_UNITS  # imported here: output imports this module
+
+    unit = _PARAMETER_UNITS.get(key, "1")
+    shown = "" if unit == "1" else f" {unit}"
+    low, high, inclusive = _RANGES[key]
+    message = f"{key} = {value!r}{shown} is outside the allowed range {allowed_range(key)}{shown}"
+    if key in _WHY_UPPER and isinstance(value, float) and value > high:
+        message += f"; {_WHY_UPPER[key]}"
+    hint = quantities.likely_meant(value, unit, lambda x: (x >= low if inclusive else x > low) and x <= high)
+    return message + (f"; {hint}" if hint else "")
+
+
 def _check_float(key: str, value: Any) -> float:
     if isinstance(value, str) and EXPONENT_NUMBER.fullmatch(value.strip()):
         value = float(value)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{key} must be a number in the allowed range {allowed_range(key)}, got {value!r}")
+        from claysed.engine.output import _PARAMETER_UNITS  # imported here: output imports this module
+
+        unit = _PARAMETER_UNITS.get(key, "1")
+        raise ConfigError(f"{key} must be a number in the allowed range {allowed_range(key)}"
+                          f"{'' if unit == '1' else ' ' + unit}, got {value!r}")
     try:
         value = float(value)
     except OverflowError:  # an integer too large for a float
@@ -184,7 +207,7 @@ def _check_float(key: str, value: Any) -> float:
     low, high, inclusive = _RANGES[key]
     ok_low = value >= low if inclusive else value > low
     if not (math.isfinite(value) and ok_low and value <= high):
-        raise ConfigError(f"{key} = {value!r} is outside the allowed range {allowed_range(key)}")
+        raise ConfigError(_out_of_range(key, value))
     return value
 
 
