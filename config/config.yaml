@@ -244,13 +244,17 @@ figures:
   # Draw the sourced/digitised experimental points beside ours in Figures 6, 7, max density.
   experimental_overlay: true
   figure5:
-    # Snapshots of one initial configuration at low, medium and high ionic strength
-    # [mol/L]; each must be a grid point together with surface_potential [V].
-    ionic_strength: [0.001, 0.1, 1.0]
-    surface_potential: 0.05
+    # Snapshots of one initial configuration at low, medium and high ionic strength.
+    # null (default): follow the grid: the surface potential [V] run at the most ionic
+    # strengths (the ionic-strength sweep's, 0.05 V here), and up to three of its ionic
+    # strengths [mol/L] (lowest, middle, highest: 0.001, 0.1, 1.0 here).  Give values to
+    # choose; each pair must be a grid point.
+    ionic_strength: null
+    surface_potential: null
     # Which replicate; null = the first of `seeds`.
     seed: null
-    # Snapshot times [s] (nearest stored frame): the start, early, middle and end of 7 s.
-    times: [0.0, 1.0, 3.5, 7.0]
+    # Snapshot times [s] (nearest stored frame), none beyond simulation.numerics.duration.
+    # null: the start, a seventh, half and the end of the run (0, 1, 3.5, 7 s of 7 s).
+    times: null
     # Width of one panel [inch].
     panel_width: 2.6

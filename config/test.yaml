@@ -35,9 +35,6 @@ sweeps:
 
 seeds: [1]
 
+# Figure 5 follows the grid and the run: rows 0.001 and 1 M at 50 mV, times 0, 0.1, 0.3 s.
 figures:
   dpi: 80
-  figure5:
-    ionic_strength: [0.001, 1.0]
-    surface_potential: 0.05
-    times: [0.0, 0.1, 0.3]

@@ -146,11 +146,24 @@ def test_number_spelling_does_not_rename_paths(fresh, tmp_path):
     ({"sweeps.mode": "diagonal"}, "mode"),
     ({"simulation.particles.diameter_min": 2e-6}, "diameter_min"),  # engine's own check
     ({"figures.figure5.ionic_strength": [0.5]}, "figure5"),
+    # a 2 s run cannot show 3.5 s or 7 s
+    ({"simulation.numerics.duration": 2.0, "figures.figure5.times": [0.0, 1.0, 3.5, 7.0]},
+     "figures.figure5.times = [0.0, 1.0, 3.5, 7.0]: 3.5 s is beyond the run"),
 ])
 def test_bad_config_stops_before_any_job(fresh, tmp_path, change, message):
     cfg = write_config(tmp_path / "bad.yaml", fresh / "config/config.yaml", **change)
     out = snakemake(fresh, "-n", "--configfile", str(cfg), check=False)
     assert "Job stats" not in out and message in out, out[-3000:]
+
+
+def test_figure5_follows_the_sweep(fresh, tmp_path):
+    cfg = write_config(tmp_path / "sweep.yaml", fresh / "config/config.yaml",
+                       **{"sweeps.ionic_strength.values": [0.01, 0.1, 0.3],
+                          "sweeps.ionic_strength.surface_potential": 0.12,
+                          "simulation.numerics.duration": 2.0})
+    out = snakemake(fresh, "-n", "figure5", "--configfile", str(cfg))
+    rows = re.search(r"rule figure5:\n\s+input: (.+)", out)[1].split(", ")
+    assert sorted(rows) == [f"{RUN.format(i, '0.12', 1)}/trajectory.nc" for i in ("0.01", "0.1", "0.3")]
 
 
 def test_schema_defaults_are_the_engine_defaults():

@@ -13,6 +13,7 @@ from claysed.analysis.experimental import CLAIMS_SUFFIX, load_experimental
 from claysed.engine import load_config
 from claysed.engine.config import EXPONENT_NUMBER
 from claysed.errors import ConfigError, describe_schema_error
+from claysed.figures import fig5
 from claysed.schema import coerce_to_schema
 
 
@@ -199,14 +200,30 @@ def run_config(wildcards):
 
 
 def _figure5_runs():
+    """Figure 5's trajectories; rows and times follow the grid and the run unless
+    figures.figure5 sets them (claysed.figures.fig5.default_rows, snapshot_times)."""
     f5 = FIGURES["figure5"]
     seed = SEEDS[0] if f5["seed"] is None else int(f5["seed"])
     if seed not in SEEDS:
         refuse(f"figures.figure5.seed = {seed} is not one of seeds {SEEDS}")
+    grid = _grid(SWEEPS)
+    if f5["surface_potential"] is None:
+        potential, rows = fig5.default_rows(grid)
+    else:
+        potential = f5["surface_potential"]
+        at_potential = [(i, p) for i, p in grid if canonical(p) == canonical(potential)]
+        if not at_potential:
+            refuse(
+                f"figures.figure5.surface_potential = {potential!r} V is run at no grid "
+                f"point; grid points: {', '.join(POINTS)}"
+            )
+        rows = fig5.default_rows(at_potential)[1]
+    if f5["ionic_strength"] is not None:
+        rows = f5["ionic_strength"]
     runs = []
-    for ionic in f5["ionic_strength"]:
+    for ionic in rows:
         values = {"ionic_strength": canonical(ionic)}
-        values["surface_potential"] = canonical(f5["surface_potential"])
+        values["surface_potential"] = canonical(potential)
         point = POINT.format(**values)
         if point not in POINT_VALUES:
             refuse(
@@ -217,7 +234,18 @@ def _figure5_runs():
     return runs
 
 
+def _figure5_times():
+    numerics = RUN_CONFIGS[(POINTS[0], SEEDS[0])]["numerics"]
+    try:
+        return fig5.snapshot_times(
+            FIGURES["figure5"]["times"], numerics["duration"], numerics["frame_interval"]
+        )
+    except ConfigError as error:
+        refuse(str(error))
+
+
 FIGURE5_RUNS = _figure5_runs()
+FIGURE5_TIMES = _figure5_times()
 _EXPERIMENTAL = Path(ANALYSIS["experimental_directory"])
 if not _EXPERIMENTAL.is_dir():
     refuse(

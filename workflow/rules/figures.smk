@@ -24,7 +24,7 @@ rule figure5:
     conda:
         "../envs/claysed.yaml"
     params:
-        times=FIGURES["figure5"]["times"],
+        times=FIGURE5_TIMES,
         panel_width=FIGURES["figure5"]["panel_width"],
         gap_threshold=ANALYSIS["gap_threshold"],
         min_particles=ANALYSIS["min_particles"],

@@ -269,10 +269,10 @@ properties:
         type: object
         default: {}
         properties:
-          ionic_strength: {description: "ionic strengths of the rows [mol/L] (grid points)", type: array, items: {type: number, exclusiveMinimum: 0, maximum: 5}, minItems: 1, default: [0.001, 0.1, 1.0]}
-          surface_potential: {description: "surface potential of the snapshots [V] (grid point)", type: number, default: 0.05}
+          ionic_strength: {description: "ionic strengths of the rows [mol/L] (grid points); null = up to three of the grid's at surface_potential", type: [array, "null"], items: {type: number, exclusiveMinimum: 0, maximum: 5}, minItems: 1, default: null}
+          surface_potential: {description: "surface potential of the snapshots [V] (grid point); null = the one run at the most ionic strengths", type: [number, "null"], minimum: -1, maximum: 1, default: null}
           seed: {description: "replicate shown; null = the first seed", type: [integer, "null"], minimum: 0, default: null}
-          times: {description: "snapshot times [s] (nearest frame)", type: array, items: {type: number, minimum: 0}, minItems: 1, default: [0.0, 1.0, 3.5, 7.0]}
+          times: {description: "snapshot times [s] (nearest frame), at most the run's duration; null = 0, 1/7, 1/2 and all of the duration", type: [array, "null"], items: {type: number, minimum: 0}, minItems: 1, default: null}
           panel_width: {description: "width of one panel [inch]", type: number, exclusiveMinimum: 0, default: 2.6}
         additionalProperties: false
     additionalProperties: false

@@ -17,6 +17,7 @@ import numpy as np
 from matplotlib.collections import EllipseCollection
 
 from claysed import quantities
+from claysed.errors import ConfigError
 from claysed.analysis.clusters import DEFAULT_GAP_THRESHOLD, bonded_pairs, find_aggregates
 from claysed.figures import style
 
@@ -85,6 +86,60 @@ def _draw_frame(ax, x, y, r, box_width, box_height, periodic, gap_threshold, min
     ax.set_ylim(0, box_height * f)
     ax.set_aspect("equal")
     return len(big)
+
+
+def default_rows(pairs):
+    """The rows Figure 5 shows unless the config sets them: ``(surface_potential,
+    [ionic_strength, ...])`` from the grid's ``(ionic_strength, surface_potential)`` pairs.
+
+    The potential is the one run at the most ionic strengths (ties: the lowest, where
+    aggregation is strongest); the rows are its ionic strengths, all of them if three or
+    fewer, else the lowest, the middle one and the highest (the paper's low, medium, high).
+    The default paper-mode grid gives 0.05 V and 0.001, 0.1, 1 mol/L.
+    """
+    by_potential = {}
+    for ionic, potential in pairs:
+        by_potential.setdefault(float(potential), set()).add(float(ionic))
+    if not by_potential:
+        raise ConfigError("figures.figure5: the grid holds no run")
+    potential = min(by_potential, key=lambda p: (-len(by_potential[p]), p))
+    values = sorted(by_potential[potential])
+    if len(values) > 3:
+        values = [values[0], values[len(values) // 2], values[-1]]
+    return potential, values
+
+
+def snapshot_times(times, duration: float, frame_interval: float,
+                   key: str = "figures.figure5.times"):
+    """The stored frame times Figure 5's columns show.
+
+    ``times`` None: the start, a seventh, half and the end of the run (the paper's 0, 1,
+    3.5 and 7 s of 7 s), each snapped to its nearest frame, a frame once.  Given times are
+    snapped likewise, but a time beyond the run, or two times that snap to one frame, are
+    refused with a :class:`ConfigError` naming ``key`` (a panel would otherwise show
+    another time than asked, or repeat one).
+    """
+    from claysed.engine.run import frame_times
+
+    frames = frame_times(float(duration), float(frame_interval))
+    given = times is not None
+    wanted = [0.0, duration / 7.0, duration / 2.0, float(duration)] if not given else [float(t) for t in times]
+    chosen = []
+    for t in wanted:
+        if given and t > duration * (1 + 1e-9):
+            raise ConfigError(
+                f"{key} = {list(times)!r}: {t:g} s is beyond the run (simulation.numerics.duration = "
+                f"{duration:g} s); give times from 0 to {duration:g} s, or leave {key} null for 0, 1/7, 1/2 "
+                "and all of the run")
+        frame = float(f"{frames[int(np.argmin(np.abs(frames - t)))]:.12g}")
+        if frame in chosen:
+            if given:
+                raise ConfigError(
+                    f"{key} = {list(times)!r}: {t:g} s and another time both show the frame at {frame:g} s "
+                    f"(frames every {frame_interval:g} s); give each frame once")
+            continue
+        chosen.append(frame)
+    return chosen
 
 
 def figure5(trajectories, times, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
