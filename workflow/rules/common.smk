@@ -238,7 +238,9 @@ def _figure5_times():
     numerics = RUN_CONFIGS[(POINTS[0], SEEDS[0])]["numerics"]
     try:
         return fig5.snapshot_times(
-            FIGURES["figure5"]["times"], numerics["duration"], numerics["frame_interval"]
+            FIGURES["figure5"]["times"],
+            numerics["duration"],
+            numerics["frame_interval"],
         )
     except ConfigError as error:
         refuse(str(error))
