@@ -244,9 +244,29 @@ def test_tiny_study_outputs(tiny):
 def test_tiny_study_report(tiny):
     html = (tiny / "results/report.html").read_text(errors="replace")
     for name in ("figure5.png", "figure6.png", "figure7.png", "max_density.png",
-                 "figure4_paper.png", "comparison.csv", "summary.csv", "max_density.csv",
-                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv"):
+                 "figure4_paper.png", "comparison.html", "summary.html", "max_density.html",
+                 "timeseries.html", "aggregates_final.html", "critical_potentials.html",
+                 "reproduction_table.html"):
         assert name in html, name
+    # every item is listed by its label, and the introduction names the grid run
+    for label in ("Figure 5: snapshots at three ionic strengths", "Summary per condition",
+                  "Reproduction table", "Critical surface potentials"):
+        assert label in html, label
+    assert "the paper's two sweeps: ionic strengths 0.001, 1.0 mol/L" in html
+
+
+def test_table_page_shows_the_table_and_links_the_csv():
+    import base64
+
+    import pandas as pd
+
+    from claysed.analysis.io import table_page
+
+    table = pd.DataFrame({"ionic_strength": [0.001, 1.0], "note": ["a < b", "c"]})
+    page = table_page(table, "Summary & more", "summary.csv")
+    assert "<title>Summary &amp; more</title>" in page and "a &lt; b" in page
+    link = re.search(r'href="data:text/csv;base64,([^"]+)"', page)[1]
+    assert base64.b64decode(link).decode() == table.to_csv(index=False)
 
 
 @pytest.mark.slow

@@ -36,30 +36,40 @@ rule combine:
         experimental=EXPERIMENTAL_FILES,
     output:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
-        timeseries=report(
-            f"{RESULTS}/tables/timeseries.csv",
+        timeseries=f"{RESULTS}/tables/timeseries.csv",
+        final=f"{RESULTS}/tables/aggregates_final.csv",
+        summary=f"{RESULTS}/tables/summary.csv",
+        comparison=f"{RESULTS}/tables/comparison.csv",
+        max_density=f"{RESULTS}/tables/max_density.csv",
+        timeseries_page=report(
+            f"{RESULTS}/tables/timeseries.html",
             caption="../report/timeseries.rst",
             category="Tables",
+            labels={"item": "Aggregates per run and frame", "kind": "table"},
         ),
-        final=report(
-            f"{RESULTS}/tables/aggregates_final.csv",
+        final_page=report(
+            f"{RESULTS}/tables/aggregates_final.html",
             caption="../report/aggregates_final.rst",
             category="Tables",
+            labels={"item": "Aggregates of the last frame", "kind": "table"},
         ),
-        summary=report(
-            f"{RESULTS}/tables/summary.csv",
+        summary_page=report(
+            f"{RESULTS}/tables/summary.html",
             caption="../report/summary.rst",
             category="Tables",
+            labels={"item": "Summary per condition", "kind": "table"},
         ),
-        comparison=report(
-            f"{RESULTS}/tables/comparison.csv",
+        comparison_page=report(
+            f"{RESULTS}/tables/comparison.html",
             caption="../report/comparison.rst",
             category="Tables",
+            labels={"item": "Comparison with sourced values", "kind": "table"},
         ),
-        max_density=report(
-            f"{RESULTS}/tables/max_density.csv",
+        max_density_page=report(
+            f"{RESULTS}/tables/max_density.html",
             caption="../report/max_density_table.rst",
             category="Tables",
+            labels={"item": "Maximum density per run", "kind": "table"},
         ),
     log:
         f"{RESULTS}/logs/combine.log",

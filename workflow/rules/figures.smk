@@ -16,6 +16,10 @@ rule figure5:
             f"{RESULTS}/figures/figure5.png",
             caption="../report/figure5.rst",
             category="Aggregation",
+            labels={
+                "item": "Figure 5: snapshots at three ionic strengths",
+                "kind": "figure",
+            },
         ),
     log:
         f"{RESULTS}/logs/figures/figure5.log",
@@ -43,6 +47,10 @@ rule figure6:
             f"{RESULTS}/figures/figure6.png",
             caption="../report/figure6.rst",
             category="Aggregation",
+            labels={
+                "item": "Figure 6: density against size, by ionic strength",
+                "kind": "figure",
+            },
         ),
     log:
         f"{RESULTS}/logs/figures/figure6.log",
@@ -71,6 +79,10 @@ rule figure7:
             f"{RESULTS}/figures/figure7.png",
             caption="../report/figure7.rst",
             category="Aggregation",
+            labels={
+                "item": "Figure 7: density against size, by surface potential",
+                "kind": "figure",
+            },
         ),
     log:
         f"{RESULTS}/logs/figures/figure7.log",
@@ -99,6 +111,10 @@ rule max_density_figure:
             f"{RESULTS}/figures/max_density.png",
             caption="../report/max_density.rst",
             category="Aggregation",
+            labels={
+                "item": "Maximum aggregate density per condition",
+                "kind": "figure",
+            },
         ),
     log:
         f"{RESULTS}/logs/figures/max_density.log",

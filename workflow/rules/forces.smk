@@ -32,12 +32,14 @@ localrules:
 
 rule force_figure4_table:
     output:
-        table=report(
-            f"{RESULTS}/forces/figure4_curves.csv",
+        table=f"{RESULTS}/forces/figure4_curves.csv",
+        shape=f"{RESULTS}/forces/figure4_shape.csv",
+        table_page=report(
+            f"{RESULTS}/forces/figure4_curves.html",
             caption="../report/figure4_curves.rst",
             category="Force laws",
+            labels={"item": "Figure 4 force components", "kind": "table"},
         ),
-        shape=f"{RESULTS}/forces/figure4_shape.csv",
     log:
         f"{RESULTS}/logs/forces/figure4_table.log",
     benchmark:
@@ -53,15 +55,19 @@ rule force_figure4_table:
 rule force_study_tables:
     output:
         curves=f"{RESULTS}/forces/study_curves.csv",
-        summary=report(
-            f"{RESULTS}/forces/study_barriers.csv",
+        summary=f"{RESULTS}/forces/study_barriers.csv",
+        critical=f"{RESULTS}/forces/critical_potentials.csv",
+        summary_page=report(
+            f"{RESULTS}/forces/study_barriers.html",
             caption="../report/study_barriers.rst",
             category="Force laws",
+            labels={"item": "Force barriers on the study grid", "kind": "table"},
         ),
-        critical=report(
-            f"{RESULTS}/forces/critical_potentials.csv",
+        critical_page=report(
+            f"{RESULTS}/forces/critical_potentials.html",
             caption="../report/critical_potentials.rst",
             category="Force laws",
+            labels={"item": "Critical surface potentials", "kind": "table"},
         ),
     log:
         f"{RESULTS}/logs/forces/study_tables.log",
@@ -77,10 +83,12 @@ rule force_study_tables:
 
 rule force_born_check:
     output:
-        report(
-            f"{RESULTS}/forces/born_penetration.csv",
+        table=f"{RESULTS}/forces/born_penetration.csv",
+        table_page=report(
+            f"{RESULTS}/forces/born_penetration.html",
             caption="../report/born_penetration.rst",
             category="Force laws",
+            labels={"item": "Born wall penetration check", "kind": "table"},
         ),
     log:
         f"{RESULTS}/logs/forces/born_check.log",
@@ -103,6 +111,7 @@ rule figure4_paper:
             f"{RESULTS}/figures/figure4_paper.png",
             caption="../report/figure4_paper.rst",
             category="Force laws",
+            labels={"item": "Figure 4 with the paper's parameters", "kind": "figure"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure4_paper.log",
@@ -125,11 +134,13 @@ rule figure4_study:
             f"{RESULTS}/figures/figure4_study_curves.png",
             caption="../report/figure4_study_curves.rst",
             category="Force laws",
+            labels={"item": "Net force curves on the study grid", "kind": "figure"},
         ),
         barriers=report(
             f"{RESULTS}/figures/figure4_study_barriers.png",
             caption="../report/figure4_study_barriers.rst",
             category="Force laws",
+            labels={"item": "Force barriers against weight", "kind": "figure"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure4_study.log",

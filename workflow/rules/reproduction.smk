@@ -15,15 +15,18 @@ rule reproduction:
         experimental=EXPERIMENTAL_FILES,
         template="workflow/report/reproduction.rst",
     output:
-        table=report(
-            f"{RESULTS}/tables/reproduction.csv",
+        table=f"{RESULTS}/tables/reproduction.csv",
+        table_page=report(
+            f"{RESULTS}/tables/reproduction_table.html",
             caption="../report/reproduction_table.rst",
             category="Reproduction",
+            labels={"item": "Reproduction table", "kind": "table"},
         ),
         html=report(
             f"{RESULTS}/tables/reproduction.html",
             caption="../report/reproduction_page.rst",
             category="Reproduction",
+            labels={"item": "Reproduction: discussion", "kind": "page"},
         ),
         rst=f"{RESULTS}/tables/reproduction.rst",
         metrics=f"{RESULTS}/tables/reproduction_runs.csv",
@@ -60,15 +63,18 @@ rule reproduction_presets:
         tables=REPRODUCTION_TABLES,
         template="workflow/report/reproduction.rst",
     output:
-        table=report(
-            "results/reproduction/presets.csv",
+        table="results/reproduction/presets.csv",
+        table_page=report(
+            "results/reproduction/presets_table.html",
             caption="../report/reproduction_table.rst",
             category="Reproduction",
+            labels={"item": "Reproduction table of every preset", "kind": "table"},
         ),
         html=report(
             "results/reproduction/presets.html",
             caption="../report/reproduction_page.rst",
             category="Reproduction",
+            labels={"item": "Reproduction across presets: discussion", "kind": "page"},
         ),
         rst="results/reproduction/presets.rst",
     log:

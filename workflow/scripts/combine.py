@@ -7,7 +7,7 @@ import pandas as pd
 
 from claysed.analysis import final_frame
 from claysed.analysis.experimental import compare, load_experimental
-from claysed.analysis.io import write_text_atomic
+from claysed.analysis.io import write_table_page, write_text_atomic
 from claysed.analysis.statistics import condition_summary
 from claysed.figures.max_density import max_density_table
 
@@ -36,6 +36,17 @@ tables = {
     "comparison": compare(pooled, experimental),
     "max_density": max_density_table(aggregates, timeseries),
 }
+# the tables the report shows, as HTML pages (a CSV would only be offered for download)
+titles = {
+    "timeseries": "Aggregates per run and stored frame",
+    "final": "Aggregates of the last frame of every run",
+    "summary": "Summary per condition, pooled over seeds",
+    "comparison": "Our statistics beside the sourced values",
+    "max_density": "Maximum aggregate density per run",
+}
 for name, table in tables.items():
     write_text_atomic(snakemake.output[name], table.to_csv(index=False))
     logging.info("%s: %d rows -> %s", name, len(table), snakemake.output[name])
+    if name in titles:
+        csv_name = snakemake.output[name].rsplit("/", 1)[-1]
+        write_table_page(table, snakemake.output[f"{name}_page"], titles[name], csv_name)

@@ -5,6 +5,7 @@ import logging
 import pandas as pd
 
 from claysed import forcecurves
+from claysed.analysis.io import write_table_page
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
 study = snakemake.params.study
@@ -24,3 +25,5 @@ shape = forcecurves.figure4_shape(table, born_gap=study["born_gap"])
 logging.info("Figure 4 net-force sign intervals:\n%s", shape.to_string())
 forcecurves.write_table(table, snakemake.output.table)
 forcecurves.write_table(shape, snakemake.output.shape)
+write_table_page(table, snakemake.output.table_page, "Figure 4: force components against gap",
+                 "figure4_curves.csv")

@@ -3,6 +3,7 @@
 import logging
 
 from claysed import forcecurves
+from claysed.analysis.io import write_table_page
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
 study = snakemake.params.study
@@ -20,3 +21,7 @@ logging.info("barriers:\n%s\ncritical potentials:\n%s", summary.to_string(), cri
 forcecurves.write_table(curves, snakemake.output.curves)
 forcecurves.write_table(summary, snakemake.output.summary)
 forcecurves.write_table(critical, snakemake.output.critical)
+write_table_page(summary, snakemake.output.summary_page, "Force barriers on the study grid",
+                 "study_barriers.csv")
+write_table_page(critical, snakemake.output.critical_page, "Critical surface potentials",
+                 "critical_potentials.csv")

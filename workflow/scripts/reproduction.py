@@ -9,7 +9,7 @@ import pandas as pd
 
 from claysed.analysis import read_trajectory
 from claysed.analysis.experimental import load_experimental
-from claysed.analysis.io import write_text_atomic
+from claysed.analysis.io import write_table_page, write_text_atomic
 from claysed.analysis.reproduction import (Tolerances, barrier_table, dataset_metrics,
                                            render_discussion, reproduction_table, rst_to_html,
                                            seed_spread, time_scales)
@@ -35,6 +35,7 @@ info = {"preset": p.preset, "note": p.note, "duration": p.duration,
 write_text_atomic(out.metrics, metrics.to_csv(index=False))
 write_text_atomic(out.spread, seed_spread(metrics).to_csv(index=False))
 write_text_atomic(out.table, table.to_csv(index=False))
+write_table_page(table, out.table_page, f"Reproduction table: {p.preset}", "reproduction.csv")
 write_text_atomic(out.barriers, barriers.to_csv(index=False))
 write_text_atomic(out.info, json.dumps(info, indent=2) + "\n")
 rst = render_discussion(Path(snakemake.input.template).read_text(), [

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from claysed.analysis.io import write_text_atomic
+from claysed.analysis.io import write_table_page, write_text_atomic
 from claysed.analysis.reproduction import render_discussion, rst_to_html
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log too
@@ -22,6 +22,7 @@ for table_path in snakemake.input.tables:
                     "barriers": pd.read_csv(folder / "reproduction_barriers.csv")})
 combined = pd.concat([p["table"] for p in presets], ignore_index=True)
 write_text_atomic(snakemake.output.table, combined.to_csv(index=False))
+write_table_page(combined, snakemake.output.table_page, "Reproduction table of every preset", "presets.csv")
 rst = render_discussion(Path(snakemake.input.template).read_text(), presets)
 write_text_atomic(snakemake.output.rst, rst)
 write_text_atomic(snakemake.output.html, rst_to_html(rst))

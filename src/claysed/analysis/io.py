@@ -128,6 +128,45 @@ def write_text_atomic(path, text: str) -> None:
     os.replace(tmp, path)
 
 
+_PAGE_STYLE = """
+body { font-family: system-ui, sans-serif; font-size: 14px; margin: 1em; }
+table { border-collapse: collapse; font-variant-numeric: tabular-nums; }
+th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; white-space: nowrap; }
+th { background: #f0f0f0; position: sticky; top: 0; }
+tbody tr:nth-child(even) { background: #fafafa; }
+"""
+
+
+def table_page(table: pd.DataFrame, title: str, csv_name: str) -> str:
+    """A self-contained HTML page showing ``table`` (for the Snakemake report, which shows
+    an HTML result in place but offers a CSV only as a download).
+
+    Numbers keep 6 significant digits; the page links the full-precision CSV, embedded as
+    a ``data:`` URI so the link works inside the single-file report.
+    """
+    import base64
+    import html
+
+    csv = table.to_csv(index=False)
+    link = "data:text/csv;base64," + base64.b64encode(csv.encode()).decode("ascii")
+    body = table.to_html(index=False, float_format=lambda v: f"{v:.6g}", na_rep="NaN",
+                         border=0, classes="claysed-table")
+    return (
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+        f"<title>{html.escape(title)}</title>\n<style>{_PAGE_STYLE}</style>\n</head>\n<body>\n"
+        f"<h1>{html.escape(title)}</h1>\n"
+        f"<p>{len(table)} rows, {len(table.columns)} columns; 6 significant digits shown. "
+        f"<a download=\"{html.escape(csv_name)}\" href=\"{link}\">Download {html.escape(csv_name)}</a> "
+        "(full precision).</p>\n"
+        f"{body}\n</body>\n</html>\n"
+    )
+
+
+def write_table_page(table: pd.DataFrame, path, title: str, csv_name: str) -> None:
+    """:func:`table_page` written atomically to ``path``."""
+    write_text_atomic(path, table_page(table, title, csv_name))
+
+
 def write_tables(outdir, aggregates: pd.DataFrame, timeseries: pd.DataFrame,
                  parameters: dict | None = None) -> dict[str, Path]:
     """Write ``aggregates.csv``, ``timeseries.csv`` and the sidecar ``aggregates.json``.
