@@ -183,6 +183,12 @@ def test_schema_defaults_are_the_engine_defaults():
                 assert re.search(r"\[.+\]", prop["description"]), f"{section}.{key}"
 
 
+def test_every_report_item_has_a_label():
+    for rules in (ROOT / "workflow/rules").glob("*.smk"):
+        text = rules.read_text()
+        assert text.count("report(") == len(re.findall(r'labels=\{"item": "[^"]+"\}', text)), rules.name
+
+
 def test_lint_is_clean():
     out = snakemake(ROOT, "--lint")
     assert "Congratulations, your workflow is in a good condition!" in out, out[-4000:]
@@ -253,6 +259,87 @@ def test_tiny_study_report(tiny):
                   "Reproduction table", "Critical surface potentials"):
         assert label in html, label
     assert "the paper's two sweeps: ionic strengths 0.001, 1.0 mol/L" in html
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+
+def chromium() -> str:
+    """Debian's chromium, which `bash .ci/run` installs when missing; skip, saying why, only
+    on a machine without it."""
+    path = shutil.which("chromium")
+    if path is None:
+        pytest.skip("no chromium here: the report browser test needs Debian's chromium "
+                    "(apt-get install chromium; bash .ci/run installs it when it can)")
+    return path
+
+
+@pytest.mark.slow
+def test_report_renders_in_a_real_browser(tiny, tmp_path):
+    """The report in headless Chromium: no JavaScript error, every figure and table of the
+    study listed by its label and displayed, the reproduction table and a table opening in
+    place (no download)."""
+    from playwright.sync_api import sync_playwright
+
+    report = tiny / "results/report.html"
+    produced = {str(p.relative_to(tiny)) for pattern in ("figures/*.png", "tables/*.html", "forces/*.html")
+                for p in (tiny / "results").glob(pattern)}
+    problems, downloads = [], []
+    with sync_playwright() as pw:
+        context = pw.chromium.launch_persistent_context(
+            str(tmp_path / "profile"), executable_path=chromium(), headless=True, args=CHROMIUM_FLAGS)
+        try:
+            page = context.new_page()
+            page.on("pageerror", lambda error: problems.append(f"page error: {error}"))
+            page.on("console", lambda m: problems.append(f"console: {m.text}") if m.type == "error" else None)
+            page.on("download", lambda d: downloads.append(d.suggested_filename))
+            page.goto(report.as_uri())
+            assert set(page.evaluate("Object.keys(results)")) == produced
+            # label -> what it is: a figure (PNG), a discussion page or a table page
+            kinds = {label: "figure" if mime.startswith("image/") else
+                     "page" if "discussion" in label else "table"
+                     for label, mime in page.evaluate(
+                         "Object.values(results).map(r => [r.labels.item, r.mime_type])")}
+            assert len(kinds) == len(produced)  # one label per item, none repeated
+            shown = {"figure": 0, "table": 0, "page": 0}
+            for category in ("Force laws", "Aggregation", "Reproduction", "Tables"):
+                page.goto(report.as_uri())  # back to the list of categories
+                page.get_by_text(category, exact=True).first.click()
+                rows = page.locator("tr:has(a[iconname=eye])")
+                rows.first.wait_for()
+                for k in range(rows.count()):
+                    item = rows.nth(k).locator("td").all_inner_texts()[0]
+                    assert not item.endswith((".png", ".html")), (category, item)  # a label
+                    kind = kinds[item]
+                    rows.nth(k).locator("a[iconname=eye]").click()
+                    if kind == "figure":
+                        image = page.locator("#app img").first
+                        image.wait_for()
+                        assert image.evaluate("i => i.complete && i.naturalWidth > 0"), item
+                    else:
+                        frame = page.frame_locator("iframe").first
+                        if kind == "table":
+                            frame.locator("table tbody tr").first.wait_for()
+                            assert frame.locator("th").count() > 0, item
+                        else:
+                            frame.locator("h1, h2, p").first.wait_for()
+                    if item == "Reproduction table":
+                        assert "verdict" in frame.locator("th").all_inner_texts()
+                    shown[kind] += 1
+            assert shown["figure"] == len([p for p in produced if p.endswith(".png")])
+            assert shown["table"] + shown["page"] == len([p for p in produced if p.endswith(".html")])
+            # a table opens in place: the summary's columns inside the report, no download
+            page.goto(report.as_uri())
+            page.get_by_text("Tables", exact=True).first.click()
+            page.locator("tr", has_text="Summary per condition").locator("a[iconname=eye]").click()
+            frame = page.frame_locator("iframe").first
+            frame.locator("th", has_text="ionic_strength").first.wait_for()
+            assert page.url.startswith(report.as_uri())
+        finally:
+            context.close()
+    assert not problems, problems
+    assert not downloads, downloads
 
 
 def test_table_page_shows_the_table_and_links_the_csv():

@@ -16,10 +16,7 @@ rule figure5:
             f"{RESULTS}/figures/figure5.png",
             caption="../report/figure5.rst",
             category="Aggregation",
-            labels={
-                "item": "Figure 5: snapshots at three ionic strengths",
-                "kind": "figure",
-            },
+            labels={"item": "Figure 5: snapshots at three ionic strengths"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure5.log",
@@ -47,10 +44,7 @@ rule figure6:
             f"{RESULTS}/figures/figure6.png",
             caption="../report/figure6.rst",
             category="Aggregation",
-            labels={
-                "item": "Figure 6: density against size, by ionic strength",
-                "kind": "figure",
-            },
+            labels={"item": "Figure 6: density against size, by ionic strength"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure6.log",
@@ -79,10 +73,7 @@ rule figure7:
             f"{RESULTS}/figures/figure7.png",
             caption="../report/figure7.rst",
             category="Aggregation",
-            labels={
-                "item": "Figure 7: density against size, by surface potential",
-                "kind": "figure",
-            },
+            labels={"item": "Figure 7: density against size, by surface potential"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure7.log",
@@ -111,10 +102,7 @@ rule max_density_figure:
             f"{RESULTS}/figures/max_density.png",
             caption="../report/max_density.rst",
             category="Aggregation",
-            labels={
-                "item": "Maximum aggregate density per condition",
-                "kind": "figure",
-            },
+            labels={"item": "Maximum aggregate density per condition"},
         ),
     log:
         f"{RESULTS}/logs/figures/max_density.log",

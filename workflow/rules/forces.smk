@@ -38,7 +38,7 @@ rule force_figure4_table:
             f"{RESULTS}/forces/figure4_curves.html",
             caption="../report/figure4_curves.rst",
             category="Force laws",
-            labels={"item": "Figure 4 force components", "kind": "table"},
+            labels={"item": "Figure 4 force components"},
         ),
     log:
         f"{RESULTS}/logs/forces/figure4_table.log",
@@ -61,13 +61,13 @@ rule force_study_tables:
             f"{RESULTS}/forces/study_barriers.html",
             caption="../report/study_barriers.rst",
             category="Force laws",
-            labels={"item": "Force barriers on the study grid", "kind": "table"},
+            labels={"item": "Force barriers on the study grid"},
         ),
         critical_page=report(
             f"{RESULTS}/forces/critical_potentials.html",
             caption="../report/critical_potentials.rst",
             category="Force laws",
-            labels={"item": "Critical surface potentials", "kind": "table"},
+            labels={"item": "Critical surface potentials"},
         ),
     log:
         f"{RESULTS}/logs/forces/study_tables.log",
@@ -88,7 +88,7 @@ rule force_born_check:
             f"{RESULTS}/forces/born_penetration.html",
             caption="../report/born_penetration.rst",
             category="Force laws",
-            labels={"item": "Born wall penetration check", "kind": "table"},
+            labels={"item": "Born wall penetration check"},
         ),
     log:
         f"{RESULTS}/logs/forces/born_check.log",
@@ -111,7 +111,7 @@ rule figure4_paper:
             f"{RESULTS}/figures/figure4_paper.png",
             caption="../report/figure4_paper.rst",
             category="Force laws",
-            labels={"item": "Figure 4 with the paper's parameters", "kind": "figure"},
+            labels={"item": "Figure 4 with the paper's parameters"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure4_paper.log",
@@ -134,13 +134,13 @@ rule figure4_study:
             f"{RESULTS}/figures/figure4_study_curves.png",
             caption="../report/figure4_study_curves.rst",
             category="Force laws",
-            labels={"item": "Net force curves on the study grid", "kind": "figure"},
+            labels={"item": "Net force curves on the study grid"},
         ),
         barriers=report(
             f"{RESULTS}/figures/figure4_study_barriers.png",
             caption="../report/figure4_study_barriers.rst",
             category="Force laws",
-            labels={"item": "Force barriers against weight", "kind": "figure"},
+            labels={"item": "Force barriers against weight"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure4_study.log",
