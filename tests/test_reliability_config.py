@@ -239,7 +239,7 @@ def test_real_invocation_starts_no_job(tmp_path):
     (cwd / "bad_number/curve.csv").write_text(NOT_A_NUMBER_CSV)
     shutil.copy(CLAIMS, cwd / "bad_number" / CLAIMS.name)
     cfg = cwd / "config/bad.yaml"
-    cfg.write_text(yaml.safe_dump({**yaml.safe_load((cwd / "config/test.yaml").read_text()), **case.workflow}))
+    cfg.write_text(yaml.safe_dump({**yaml.safe_load((cwd / ".test/config/config.yaml").read_text()), **case.workflow}))
     proc = subprocess.run([SNAKEMAKE, "--cores", "1", "--configfile", str(cfg)], cwd=cwd,
                           capture_output=True, text=True, timeout=120)
     out = proc.stdout + proc.stderr

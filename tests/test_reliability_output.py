@@ -137,7 +137,7 @@ def test_truncated_trajectory_fails_the_analyse_job_naming_the_file(trajectory, 
     run = RUN.format("0.001", "0.05", 1)
     (cwd / run).mkdir(parents=True)
     truncated_copy(trajectory, cwd / run / "trajectory.nc")
-    out = snakemake(cwd, f"{run}/aggregates.csv", "--cores", "1", "--configfile", "config/test.yaml",
+    out = snakemake(cwd, f"{run}/aggregates.csv", "--cores", "1", "--configfile", ".test/config/config.yaml",
                     "--rerun-triggers", "mtime", check=False)
     assert "Error in rule analyse" in out and "rule simulate" not in out, out[-3000:]
     log = (cwd / "results/logs/analyse/ionic_strength=0.001/surface_potential=0.05/seed=1.log").read_text()

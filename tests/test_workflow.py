@@ -1,8 +1,10 @@
 """The Snakemake study: validation, job counts, an end-to-end run of the tiny config, which
 jobs a config change reruns, checkpoint resume, the report, lint and formatting.
 
-Every run happens in a temporary copy of the workflow (Snakefile, workflow/, config/,
-data/), so the checkout's own results/ is never read or written.
+Every run happens in a temporary directory, so the checkout's own results/ is never read or
+written: a copy of the workflow (Snakefile, workflow/, config/, data/, .test/), or, for the
+tiny study, a working directory holding only its config (the checkout's Snakefile runs
+there, as from any other directory).  One test uses the workflow as a Snakemake module.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 SNAKEMAKE = str(BIN / "snakemake")
-WORKFLOW_FILES = ("Snakefile", "workflow", "config", "data")
+WORKFLOW_FILES = ("Snakefile", "workflow", "config", "data", ".test")
 RUN = "results/runs/ionic_strength={}/surface_potential={}/seed={}"
 
 
@@ -39,6 +41,9 @@ def copy_workflow(dest: Path) -> Path:
 
 
 def snakemake(cwd: Path, *args: str, check: bool = True, timeout: float = 300) -> str:
+    """Run Snakemake in ``cwd``; a directory without a Snakefile runs the checkout's."""
+    if not (cwd / "Snakefile").is_file():
+        args = ("--snakefile", str(ROOT / "Snakefile"), *args)
     proc = subprocess.run([SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout)
     out = proc.stdout + proc.stderr
@@ -202,16 +207,25 @@ def test_snakefmt_check_is_clean():
 
 # --- the tiny study, end to end ---------------------------------------------------------
 
-TINY = "config/test.yaml"
+TINY = ".test/config/config.yaml"  # the catalog-style test config
 TINY_RUNS = [RUN.format("0.001", "0.05", 1), RUN.format("1", "0.05", 1)]
+
+
+def tiny_directory(dest: Path) -> Path:
+    """A working directory holding only config/config.yaml, the tiny study's (.test/)."""
+    (dest / "config").mkdir(parents=True)
+    shutil.copy(ROOT / TINY, dest / "config/config.yaml")
+    return dest
 
 
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory) -> Path:
-    """The tiny study run to the end in a copy of the workflow, report included."""
-    cwd = copy_workflow(tmp_path_factory.mktemp("tiny"))
-    snakemake(cwd, "--cores", "2", "--configfile", TINY)
-    snakemake(cwd, "--cores", "1", "--configfile", TINY, "--report", "results/report.html")
+    """The tiny study run to the end, report included, in a directory other than the
+    workflow's: its sourced data, templates and scripts are found from the workflow."""
+    cwd = tiny_directory(tmp_path_factory.mktemp("tiny"))
+    snakemake(cwd, "--cores", "2")
+    snakemake(cwd, "--cores", "1", "--report", "results/report.html")
+    assert not (cwd / "workflow").exists() and not (cwd / "data").exists()
     return cwd
 
 
@@ -358,7 +372,7 @@ def test_table_page_shows_the_table_and_links_the_csv():
 
 @pytest.mark.slow
 def test_tiny_study_is_complete(tiny):
-    assert planned_jobs(tiny, "--configfile", TINY) == {}
+    assert planned_jobs(tiny) == {}
 
 
 FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7",
@@ -372,7 +386,7 @@ FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7"
     ({"figures.experimental_overlay": False}, {"figure6", "figure7", "max_density_figure"}),
 ])
 def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml", **change)
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert set(jobs) == reruns | {"all"}, change
     assert all(n == 1 for n in jobs.values())
@@ -391,7 +405,7 @@ def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
 ])
 def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):
     """Each force rule takes only the part of force_study it reads."""
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml", **change)
     assert planned_jobs(tiny, "--configfile", str(cfg)) == dict.fromkeys(reruns | {"all"}, 1)
 
 
@@ -400,7 +414,7 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
     # the potential sweep's fixed ionic strength: its one point moves from (1 M, 50 mV) to
     # (0.1 M, 50 mV); the ionic-strength sweep still holds (1 M, 50 mV), so exactly one
     # new simulation, its analysis and everything pooled downstream
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"sweeps.surface_potential.ionic_strength": 0.1})
     out = snakemake(tiny, "-n", "--configfile", str(cfg))
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
@@ -411,7 +425,7 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
 
 @pytest.mark.slow
 def test_physical_parameter_reruns_every_simulation(tiny):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"simulation.physics.hamaker_constant": 2.2e-20})
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert jobs["simulate"] == jobs["analyse"] == 2
@@ -420,10 +434,43 @@ def test_physical_parameter_reruns_every_simulation(tiny):
 
 @pytest.mark.slow
 def test_analysis_parameter_reruns_analysis_not_simulation(tiny):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"analysis.gap_threshold": 2e-9})
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert jobs["analyse"] == 2 and "simulate" not in jobs
+
+
+# --- the workflow as a module of another one ----------------------------------------------
+
+MODULE_SNAKEFILE = """\
+configfile: "config/config.yaml"
+
+
+module claysed:
+    snakefile:
+        {snakefile!r}
+    config:
+        config
+
+
+use rule * from claysed as claysed_*
+"""
+
+
+@pytest.mark.slow
+def test_workflow_runs_as_a_module_from_another_directory(tmp_path):
+    """A user's own workflow in another directory that imports this one as a module (what
+    snakedeploy writes): the whole tiny study and its report, outputs in the user's directory."""
+    cwd = tiny_directory(tmp_path / "user")
+    (cwd / "Snakefile").write_text(MODULE_SNAKEFILE.format(snakefile=str(ROOT / "Snakefile")))
+    counts = planned_jobs(cwd)
+    assert counts["claysed_simulate"] == 2 and counts["claysed_all"] == 1
+    snakemake(cwd, "--cores", "2")
+    snakemake(cwd, "--cores", "1", "--report", "results/report.html")
+    for name in ("figures/figure5.png", "tables/reproduction_table.html", "forces/study_barriers.html"):
+        assert (cwd / "results" / name).is_file(), name
+    html = (cwd / "results/report.html").read_text(errors="replace")
+    assert "Reproduction table" in html and "the paper's two sweeps" in html
 
 
 # --- a killed simulation resumes from its checkpoint ------------------------------------

@@ -154,7 +154,7 @@ def test_tiny_study_on_local_slurm(tmp_path):
         sinfo
         export PATH={venv}/bin:$PATH
         # the profile's slurm-no-account / squeue status / partition "main" / local rules
-        snakemake --workflow-profile workflow/profiles/slurm --configfile config/test.yaml \\
+        snakemake --workflow-profile workflow/profiles/slurm --configfile .test/config/config.yaml \\
             --jobs 2 --local-cores 2 --slurm-init-seconds-before-status-checks 2 \\
             --latency-wait 10
         squeue -h -t all -o '%i %j %T' || true

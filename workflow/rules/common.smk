@@ -248,10 +248,17 @@ def _figure5_times():
 
 FIGURE5_RUNS = _figure5_runs()
 FIGURE5_TIMES = _figure5_times()
-_EXPERIMENTAL = Path(ANALYSIS["experimental_directory"])
+# The workflow's own directory (Snakefile, workflow/, data/), also when Snakemake runs in
+# another working directory or uses this workflow as a module of another one (there
+# `workflow.basedir` is the outer workflow's; `current_basedir` is this file's directory).
+WORKFLOW_DIR = Path(workflow.current_basedir.get_path_or_uri(secret_free=True)).parents[1]
+# A relative experimental_directory is a directory of this workflow (data/experimental ships
+# with it), not of the working directory; an absolute one is used as it is.
+_EXPERIMENTAL = WORKFLOW_DIR / ANALYSIS["experimental_directory"]
 if not _EXPERIMENTAL.is_dir():
     refuse(
-        f"analysis.experimental_directory = {str(_EXPERIMENTAL)!r} is not a directory "
+        f"analysis.experimental_directory = {ANALYSIS['experimental_directory']!r} "
+        f"({str(_EXPERIMENTAL)!r}) is not a directory "
         "(it must hold the sourced values, data/experimental/README.md)"
     )
 if not list(_EXPERIMENTAL.glob(f"*{CLAIMS_SUFFIX}")):
@@ -270,7 +277,7 @@ EXPERIMENTAL_FILES = sorted(str(p) for p in _EXPERIMENTAL.glob("*.csv"))
 def experimental_directory(wildcards, input):
     """The directory of the sourced values, from the rule's inputs where it has any."""
     files = input.experimental
-    return str(Path(files[0]).parent) if files else ANALYSIS["experimental_directory"]
+    return str(Path(files[0]).parent) if files else str(_EXPERIMENTAL)
 
 
 # The reproduction table (workflow/rules/reproduction.smk).

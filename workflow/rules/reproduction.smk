@@ -13,7 +13,7 @@ rule reproduction:
     input:
         trajectories=expand("{run}/trajectory.nc", run=RUNS),
         experimental=EXPERIMENTAL_FILES,
-        template="workflow/report/reproduction.rst",
+        template=workflow.source_path("../report/reproduction.rst"),
     output:
         table=f"{RESULTS}/tables/reproduction.csv",
         table_page=report(
@@ -61,7 +61,7 @@ rule reproduction:
 rule reproduction_presets:
     input:
         tables=REPRODUCTION_TABLES,
-        template="workflow/report/reproduction.rst",
+        template=workflow.source_path("../report/reproduction.rst"),
     output:
         table="results/reproduction/presets.csv",
         table_page=report(

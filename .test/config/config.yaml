@@ -1,6 +1,10 @@
 # A tiny study for the workflow tests (tests/test_workflow*.py): 40 particles for 0.3 s at
-# two grid points, one seed.  Use as  snakemake --cores 2 --configfile config/test.yaml
-# (values given here replace those of config/config.yaml; the rest keep their defaults).
+# two grid points, one seed.  The catalog convention: run the workflow in .test/ as its
+# working directory, where this is config/config.yaml:
+#     snakemake --cores 2 --directory .test            (outputs in .test/results/)
+# Every key left out takes its schema default (workflow/schemas/config.schema.yaml), which
+# is config/config.yaml's value; it can also be layered on that file with
+#     snakemake --cores 2 --configfile .test/config/config.yaml
 force_study:
   num_gaps: 60
   figure4:
