@@ -205,7 +205,9 @@ analysis:
   # Frames pooled in Figures 6, 7 and the comparison: "last" (the state after settling,
   # what the paper shows) or "all" (every stored frame).
   frame: last
-  # Sourced values compared with ours (data/experimental/README.md).
+  # Sourced values compared with ours (data/experimental/README.md).  A relative path is
+  # relative to the workflow's own directory (data/experimental ships with it), whatever
+  # the working directory; give an absolute path for a directory of your own.
   experimental_directory: data/experimental
   # Where aggregates come from: "gap" (the paper's rule above, on positions alone) or
   # "engine" (the trajectory's aggregate_id: the engine's rigid clusters, which include pairs

@@ -243,7 +243,7 @@ properties:
       min_particles: {description: "smallest aggregate [particles]", type: integer, minimum: 1, default: 2}
       density_definition: {description: "solid fraction behind aggregate_density", type: string, enum: [area2d, sphere3d, gyration], default: area2d}
       frame: {description: "frames pooled in Figures 6, 7 and the comparison", type: string, enum: [last, all], default: last}
-      experimental_directory: {description: "directory of sourced values (CSV)", type: string, default: data/experimental}
+      experimental_directory: {description: "directory of sourced values (CSV); relative to the workflow's directory unless absolute", type: string, default: data/experimental}
       aggregate_source: {description: "gap (the paper's 10 A rule on positions) or engine (the trajectory's aggregate_id)", type: string, enum: [gap, engine], default: gap}
     additionalProperties: false
   reproduction:

@@ -156,7 +156,7 @@ _CHOICES: dict[str, tuple[str, ...]] = {
 
 
 def allowed_range(key: str) -> str:
-    """The allowed range of a bounded float key, as printed in messages: ``(0, 10]``."""
+    """The allowed range of a bounded float key, as printed in messages: ``(0, 5]``."""
     low, high, inclusive = _RANGES[key]
     return f"{'[' if inclusive else '('}{low:g}, {high:g}]"
 
