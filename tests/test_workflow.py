@@ -413,12 +413,13 @@ def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):
 def test_sweep_change_reruns_only_its_simulations(tiny):
     # the potential sweep's fixed ionic strength: its one point moves from (1 M, 50 mV) to
     # (0.1 M, 50 mV); the ionic-strength sweep still holds (1 M, 50 mV), so exactly one
-    # new simulation, its analysis and everything pooled downstream
+    # new simulation, its analysis and everything pooled downstream; Figure 5 follows the
+    # grid, whose 50 mV row set grows from 0.001, 1 M to 0.001, 0.1, 1 M
     cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"sweeps.surface_potential.ionic_strength": 0.1})
     out = snakemake(tiny, "-n", "--configfile", str(cfg))
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
-        "simulate": 1, "analyse": 1, "combine": 1, "figure6": 1, "figure7": 1,
+        "simulate": 1, "analyse": 1, "combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
         "max_density_figure": 1, "reproduction": 1, "all": 1}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
