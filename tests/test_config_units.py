@@ -101,3 +101,5 @@ def test_config_strings_become_the_schema_types():
     assert out["simulation"]["numerics"] == {"duration": 2.0, "fixed_time_step": None}
     assert out["sweeps"] == {"mode": "cross", "ionic_strength": {"values": [0.001, 1]}}
     assert coerce_to_schema({"seeds": ["one"]}, SCHEMA) == {"seeds": ["one"]}  # left for validation
+    assert coerce_to_schema({"results_dir": "null", "preset_note": ""}, SCHEMA) == {
+        "results_dir": None, "preset_note": ""}

@@ -42,7 +42,8 @@ def coerce_to_schema(node: Any, schema: dict) -> Any:
     """``node`` with every string read as the scalar type its schema asks for.
 
     Walks ``properties`` of objects and ``items`` of arrays; strings where the schema also
-    allows a string are kept (``"1"`` stays a string for a ``type: string`` key).
+    allows a string are kept (``"1"`` stays a string for a ``type: string`` key), except
+    "null" and "~" where the schema also allows null.
     """
     if not isinstance(schema, dict):
         return node
@@ -54,4 +55,6 @@ def coerce_to_schema(node: Any, schema: dict) -> Any:
         return [coerce_to_schema(v, schema.get("items", {})) for v in node]
     if isinstance(node, str) and "string" not in kinds:
         return _scalar(node, kinds)
+    if isinstance(node, str) and "null" in kinds and node.strip().lower() in ("null", "~"):
+        return None  # `--config results_dir=null`: null, not a directory named "null"
     return node
