@@ -66,6 +66,8 @@ def _schema_error(config):
     ({"force_study": {"grid": {"surface_potential": [100]}}}, "100 looks like mV: write 0.1 (V)"),
     ({"force_study": {"grid": {"critical_ionic_strength": [20]}}}, "model is not valid"),
     ({"figures": {"dpi": 5}}, "figures.dpi = 5 dots per inch is outside the allowed range [10, 2400] dots per inch"),
+    ({"simulation": {"physics": {"ionic_strength": "salty"}}},
+     "simulation.physics.ionic_strength = 'salty' must be a number in (0, 5] mol/L"),
 ])
 def test_schema_range_message_has_units_and_likely_value(config, expected):
     assert expected in _schema_error(config)

@@ -75,12 +75,17 @@ def sim(section: str, key: str, value, key_text: str, allowed: str, allowed_simu
 
 CASES = [
     # ionic strength: negative, zero, not a number
-    sim("physics", "ionic_strength", -0.1, "physics.ionic_strength", "(0, 10]"),
-    sim("physics", "ionic_strength", 0, "physics.ionic_strength", "(0, 10]"),
-    sim("physics", "ionic_strength", "salty", "physics.ionic_strength", "(0, 10]"),
-    # potentials and other physics outside a sane range (250 = mV typed for V; 25 = degC for K)
-    sim("physics", "surface_potential", 250, "physics.surface_potential", "[-1, 1]"),
-    sim("physics", "temperature", 25, "physics.temperature", "[273.15, 373.15]"),
+    sim("physics", "ionic_strength", -0.1, "physics.ionic_strength", "(0, 5] mol/L"),
+    sim("physics", "ionic_strength", 0, "physics.ionic_strength", "(0, 5] mol/L"),
+    sim("physics", "ionic_strength", "salty", "physics.ionic_strength", "(0, 5] mol/L"),
+    # potentials and other physics outside a sane range (250 = mV typed for V; 25 = degC for
+    # K; 7 mol/L beyond the model): the unit, and the value most likely meant
+    sim("physics", "surface_potential", 250, "physics.surface_potential",
+        "[-1, 1] V; 250 looks like mV: write 0.25 (V)"),
+    sim("physics", "temperature", 25, "physics.temperature",
+        "[273.15, 373.15] K; 25 looks like °C: write 298.15 (K)"),
+    sim("physics", "ionic_strength", 7, "physics.ionic_strength",
+        "(0, 5] mol/L; above 5 mol/L the model is not valid"),
     # unknown keys in a simulation section, and an unknown section
     sim("physics", "ionic_strenght", 0.1, "ionic_strenght", "ionic_strength"),
     Case("simulation.solver", "solver", "physics", {"simulation": {"solver": {"order": 2}}},
@@ -115,7 +120,8 @@ CASES = [
     Case("unknown-figures-key", "figures.figure5", "colour; known keys: ionic_strength",
          {"figures": {"figure5": {"colour": "red"}}}),
     # sweeps: values out of range, empty, a grid point twice, an unknown mode
-    Case("sweep-potential-in-mV", "sweeps.surface_potential.values[0]", "[-1, 1]",
+    Case("sweep-potential-in-mV", "sweeps.surface_potential.values[0]",
+         "[-1, 1] V; 50 looks like mV: write 0.05 (V)",
          {"sweeps": {"surface_potential": {"values": [50, 100]}}}),
     Case("sweep-empty", "sweeps.ionic_strength.values", "at least 1 value",
          {"sweeps": {"ionic_strength": {"values": []}}}),
@@ -255,8 +261,8 @@ def test_simulate_refuses_invalid_yaml_and_overrides_in_one_line(tmp_path):
     for args, expected in [
         ([str(bad)], "is not valid YAML"),
         ([str(good), "--set", "physics.ionic_strength=[0.1"], "--set physics.ionic_strength: value"),
-        ([str(good), "--set", "physics.ionic_strength=-1"], "physics.ionic_strength = -1.0 is outside the allowed "
-                                                             "range (0, 10]"),
+        ([str(good), "--set", "physics.ionic_strength=-1"], "physics.ionic_strength = -1.0 mol/L is outside the "
+                                                             "allowed range (0, 5] mol/L"),
     ]:
         done = subprocess.run([*CLAYSED, "simulate", *args, "-o", str(tmp_path / "o.nc")], capture_output=True,
                               text=True)
@@ -284,7 +290,7 @@ def test_huge_integer_is_refused_not_crashed():
     from claysed.engine import load_config
     from claysed.errors import ConfigError
 
-    with pytest.raises(ConfigError, match=r"physics\.viscosity = inf is outside the allowed range \[1e-05, 1\]"):
+    with pytest.raises(ConfigError, match=r"physics\.viscosity = inf Pa s is outside the allowed range \[1e-05, 1\] Pa s"):
         load_config({"physics": {"viscosity": 10**400}})
     with pytest.raises(ConfigError, match=r"unknown key\(s\) in physics: 1, x"):
         load_config({"physics": {1: 2, "x": 3}})  # keys of mixed types

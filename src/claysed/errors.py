@@ -50,7 +50,9 @@ def describe_schema_error(error, root=None) -> str:
     if kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
         return _out_of_range(name, value, schema, _unit(root, getattr(error, "absolute_schema_path", ())))
     if kind == "type":
-        return f"{name} = {value!r} must be {_schema_allowed(schema)}"
+        unit = _unit(root, getattr(error, "absolute_schema_path", ()))
+        shown = f" {unit}" if unit and unit != "1" and "number" in str(schema.get("type")) else ""
+        return f"{name} = {value!r} must be {_schema_allowed(schema)}{shown}"
     return f"{name} = {value!r}: {error.message} (allowed: {_schema_allowed(schema)})"
 
 
