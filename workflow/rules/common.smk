@@ -251,9 +251,8 @@ FIGURE5_TIMES = _figure5_times()
 # The workflow's own directory (Snakefile, workflow/, data/), also when Snakemake runs in
 # another working directory or uses this workflow as a module of another one (there
 # `workflow.basedir` is the outer workflow's; `current_basedir` is this file's directory).
-WORKFLOW_DIR = Path(workflow.current_basedir.get_path_or_uri(secret_free=True)).parents[
-    1
-]
+_RULES_DIR = workflow.current_basedir.get_path_or_uri(secret_free=True)
+WORKFLOW_DIR = Path(_RULES_DIR).parent.parent
 # A relative experimental_directory is a directory of this workflow (data/experimental ships
 # with it), not of the working directory; an absolute one is used as it is.
 _EXPERIMENTAL = WORKFLOW_DIR / ANALYSIS["experimental_directory"]
