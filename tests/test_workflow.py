@@ -1,8 +1,10 @@
 """The Snakemake study: validation, job counts, an end-to-end run of the tiny config, which
 jobs a config change reruns, checkpoint resume, the report, lint and formatting.
 
-Every run happens in a temporary copy of the workflow (Snakefile, workflow/, config/,
-data/), so the checkout's own results/ is never read or written.
+Every run happens in a temporary directory, so the checkout's own results/ is never read or
+written: a copy of the workflow (Snakefile, workflow/, config/, data/, .test/), or, for the
+tiny study, a working directory holding only its config (the checkout's Snakefile runs
+there, as from any other directory).  One test uses the workflow as a Snakemake module.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 SNAKEMAKE = str(BIN / "snakemake")
-WORKFLOW_FILES = ("Snakefile", "workflow", "config", "data")
+WORKFLOW_FILES = ("Snakefile", "workflow", "config", "data", ".test")
 RUN = "results/runs/ionic_strength={}/surface_potential={}/seed={}"
 
 
@@ -39,6 +41,9 @@ def copy_workflow(dest: Path) -> Path:
 
 
 def snakemake(cwd: Path, *args: str, check: bool = True, timeout: float = 300) -> str:
+    """Run Snakemake in ``cwd``; a directory without a Snakefile runs the checkout's."""
+    if not (cwd / "Snakefile").is_file():
+        args = ("--snakefile", str(ROOT / "Snakefile"), *args)
     proc = subprocess.run([SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout)
     out = proc.stdout + proc.stderr
@@ -106,6 +111,25 @@ def test_cross_mode_dry_run_job_counts(fresh, tmp_path):
     assert counts["simulate"] == counts["analyse"] == 4 * 5 * 2
 
 
+def test_config_route_accepts_whole_numbers(fresh):
+    # `--config` hands nested values over as strings ("1"); they are read as the schema types
+    counts = planned_jobs(fresh, "--config", "seeds=[1,2]", 'figures={"dpi": 100}',
+                          'simulation={"numerics": {"duration": 2}}')
+    assert counts["simulate"] == 8 * 2
+
+
+@pytest.mark.parametrize("setting, message", [
+    ('sweeps={"surface_potential": {"values": [50]}}',
+     "sweeps.surface_potential.values[0] = 50 V is outside the allowed range [-1, 1] V; "
+     "50 looks like mV: write 0.05 (V)"),
+    ('sweeps={"ionic_strength": {"values": [10]}}', "10 looks like mM: write 0.01 (mol/L)"),
+    ('simulation={"physics": {"ionic_strength": 6}}', "above 5 mol/L the model is not valid"),
+])
+def test_config_route_range_messages_say_units(fresh, setting, message):
+    out = snakemake(fresh, "-n", "--config", setting, check=False)
+    assert "Job stats" not in out and message in out, out[-3000:]
+
+
 def test_number_spelling_does_not_rename_paths(fresh, tmp_path):
     cfg = tmp_path / "spelled.yaml"
     cfg.write_text(
@@ -128,11 +152,24 @@ def test_number_spelling_does_not_rename_paths(fresh, tmp_path):
     ({"sweeps.mode": "diagonal"}, "mode"),
     ({"simulation.particles.diameter_min": 2e-6}, "diameter_min"),  # engine's own check
     ({"figures.figure5.ionic_strength": [0.5]}, "figure5"),
+    # a 2 s run cannot show 3.5 s or 7 s
+    ({"simulation.numerics.duration": 2.0, "figures.figure5.times": [0.0, 1.0, 3.5, 7.0]},
+     "figures.figure5.times = [0.0, 1.0, 3.5, 7.0]: 3.5 s is beyond the run"),
 ])
 def test_bad_config_stops_before_any_job(fresh, tmp_path, change, message):
     cfg = write_config(tmp_path / "bad.yaml", fresh / "config/config.yaml", **change)
     out = snakemake(fresh, "-n", "--configfile", str(cfg), check=False)
     assert "Job stats" not in out and message in out, out[-3000:]
+
+
+def test_figure5_follows_the_sweep(fresh, tmp_path):
+    cfg = write_config(tmp_path / "sweep.yaml", fresh / "config/config.yaml",
+                       **{"sweeps.ionic_strength.values": [0.01, 0.1, 0.3],
+                          "sweeps.ionic_strength.surface_potential": 0.12,
+                          "simulation.numerics.duration": 2.0})
+    out = snakemake(fresh, "-n", "figure5", "--configfile", str(cfg))
+    rows = re.search(r"rule figure5:\n\s+input: (.+)", out)[1].split(", ")
+    assert sorted(rows) == [f"{RUN.format(i, '0.12', 1)}/trajectory.nc" for i in ("0.01", "0.1", "0.3")]
 
 
 def test_schema_defaults_are_the_engine_defaults():
@@ -152,6 +189,12 @@ def test_schema_defaults_are_the_engine_defaults():
                 assert re.search(r"\[.+\]", prop["description"]), f"{section}.{key}"
 
 
+def test_every_report_item_has_a_label():
+    for rules in (ROOT / "workflow/rules").glob("*.smk"):
+        text = rules.read_text()
+        assert text.count("report(") == len(re.findall(r'labels=\{"item": "[^"]+"\}', text)), rules.name
+
+
 def test_lint_is_clean():
     out = snakemake(ROOT, "--lint")
     assert "Congratulations, your workflow is in a good condition!" in out, out[-4000:]
@@ -165,16 +208,25 @@ def test_snakefmt_check_is_clean():
 
 # --- the tiny study, end to end ---------------------------------------------------------
 
-TINY = "config/test.yaml"
+TINY = ".test/config/config.yaml"  # the catalog-style test config
 TINY_RUNS = [RUN.format("0.001", "0.05", 1), RUN.format("1", "0.05", 1)]
+
+
+def tiny_directory(dest: Path) -> Path:
+    """A working directory holding only config/config.yaml, the tiny study's (.test/)."""
+    (dest / "config").mkdir(parents=True)
+    shutil.copy(ROOT / TINY, dest / "config/config.yaml")
+    return dest
 
 
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory) -> Path:
-    """The tiny study run to the end in a copy of the workflow, report included."""
-    cwd = copy_workflow(tmp_path_factory.mktemp("tiny"))
-    snakemake(cwd, "--cores", "2", "--configfile", TINY)
-    snakemake(cwd, "--cores", "1", "--configfile", TINY, "--report", "results/report.html")
+    """The tiny study run to the end, report included, in a directory other than the
+    workflow's: its sourced data, templates and scripts are found from the workflow."""
+    cwd = tiny_directory(tmp_path_factory.mktemp("tiny"))
+    snakemake(cwd, "--cores", "2")
+    snakemake(cwd, "--cores", "1", "--report", "results/report.html")
+    assert not (cwd / "workflow").exists() and not (cwd / "data").exists()
     return cwd
 
 
@@ -216,14 +268,115 @@ def test_tiny_study_outputs(tiny):
 def test_tiny_study_report(tiny):
     html = (tiny / "results/report.html").read_text(errors="replace")
     for name in ("figure5.png", "figure6.png", "figure7.png", "max_density.png",
-                 "figure4_paper.png", "comparison.csv", "summary.csv", "max_density.csv",
-                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv", "movie.mp4"):
+                 "figure4_paper.png", "comparison.html", "summary.html", "max_density.html",
+                 "timeseries.html", "aggregates_final.html", "critical_potentials.html",
+                 "reproduction_table.html", "movie.mp4"):
         assert name in html, name
+    # every item is listed by its label, and the introduction names the grid run
+    for label in ("Figure 5: snapshots at three ionic strengths", "Summary per condition",
+                  "Reproduction table", "Critical surface potentials"):
+        assert label in html, label
+    assert "the paper's two sweeps: ionic strengths 0.001, 1.0 mol/L" in html
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+
+def chromium() -> str:
+    """Debian's chromium, which `bash .ci/run` installs when missing; skip, saying why, only
+    on a machine without it."""
+    path = shutil.which("chromium")
+    if path is None:
+        pytest.skip("no chromium here: the report browser test needs Debian's chromium "
+                    "(apt-get install chromium; bash .ci/run installs it when it can)")
+    return path
+
+
+@pytest.mark.slow
+def test_report_renders_in_a_real_browser(tiny, tmp_path):
+    """The report in headless Chromium: no JavaScript error, every figure and table of the
+    study listed by its label and displayed, the reproduction table and a table opening in
+    place (no download)."""
+    from playwright.sync_api import sync_playwright
+
+    report = tiny / "results/report.html"
+    produced = {str(p.relative_to(tiny)) for pattern in ("figures/*.png", "tables/*.html", "forces/*.html")
+                for p in (tiny / "results").glob(pattern)}
+    problems, downloads = [], []
+    with sync_playwright() as pw:
+        context = pw.chromium.launch_persistent_context(
+            str(tmp_path / "profile"), executable_path=chromium(), headless=True, args=CHROMIUM_FLAGS)
+        try:
+            page = context.new_page()
+            page.on("pageerror", lambda error: problems.append(f"page error: {error}"))
+            page.on("console", lambda m: problems.append(f"console: {m.text}") if m.type == "error" else None)
+            page.on("download", lambda d: downloads.append(d.suggested_filename))
+            page.goto(report.as_uri())
+            assert set(page.evaluate("Object.keys(results)")) == produced
+            # label -> what it is: a figure (PNG), a discussion page or a table page
+            kinds = {label: "figure" if mime.startswith("image/") else
+                     "page" if "discussion" in label else "table"
+                     for label, mime in page.evaluate(
+                         "Object.values(results).map(r => [r.labels.item, r.mime_type])")}
+            assert len(kinds) == len(produced)  # one label per item, none repeated
+            shown = {"figure": 0, "table": 0, "page": 0}
+            for category in ("Force laws", "Aggregation", "Reproduction", "Tables"):
+                page.goto(report.as_uri())  # back to the list of categories
+                page.get_by_text(category, exact=True).first.click()
+                rows = page.locator("tr:has(a[iconname=eye])")
+                rows.first.wait_for()
+                for k in range(rows.count()):
+                    item = rows.nth(k).locator("td").all_inner_texts()[0]
+                    assert not item.endswith((".png", ".html")), (category, item)  # a label
+                    kind = kinds[item]
+                    rows.nth(k).locator("a[iconname=eye]").click()
+                    if kind == "figure":
+                        image = page.locator("#app img").first
+                        image.wait_for()
+                        assert image.evaluate("i => i.complete && i.naturalWidth > 0"), item
+                    else:
+                        frame = page.frame_locator("iframe").first
+                        if kind == "table":
+                            frame.locator("table tbody tr").first.wait_for()
+                            assert frame.locator("th").count() > 0, item
+                        else:
+                            frame.locator("h1, h2, p").first.wait_for()
+                    if item == "Reproduction table":
+                        assert "verdict" in frame.locator("th").all_inner_texts()
+                    shown[kind] += 1
+            assert shown["figure"] == len([p for p in produced if p.endswith(".png")])
+            assert shown["table"] + shown["page"] == len([p for p in produced if p.endswith(".html")])
+            # a table opens in place: the summary's columns inside the report, no download
+            page.goto(report.as_uri())
+            page.get_by_text("Tables", exact=True).first.click()
+            page.locator("tr", has_text="Summary per condition").locator("a[iconname=eye]").click()
+            frame = page.frame_locator("iframe").first
+            frame.locator("th", has_text="ionic_strength").first.wait_for()
+            assert page.url.startswith(report.as_uri())
+        finally:
+            context.close()
+    assert not problems, problems
+    assert not downloads, downloads
+
+
+def test_table_page_shows_the_table_and_links_the_csv():
+    import base64
+
+    import pandas as pd
+
+    from claysed.analysis.io import table_page
+
+    table = pd.DataFrame({"ionic_strength": [0.001, 1.0], "note": ["a < b", "c"]})
+    page = table_page(table, "Summary & more", "summary.csv")
+    assert "<title>Summary &amp; more</title>" in page and "a &lt; b" in page
+    link = re.search(r'href="data:text/csv;base64,([^"]+)"', page)[1]
+    assert base64.b64decode(link).decode() == table.to_csv(index=False)
 
 
 @pytest.mark.slow
 def test_tiny_study_is_complete(tiny):
-    assert planned_jobs(tiny, "--configfile", TINY) == {}
+    assert planned_jobs(tiny) == {}
 
 
 FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7",
@@ -237,7 +390,7 @@ FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7"
     ({"figures.experimental_overlay": False}, {"figure6", "figure7", "max_density_figure"}),
 ])
 def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml", **change)
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert set(jobs) == reruns | {"all"}, change
     assert all(n == 1 for n in jobs.values())
@@ -256,7 +409,7 @@ def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
 ])
 def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):
     """Each force rule takes only the part of force_study it reads."""
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml", **change)
     assert planned_jobs(tiny, "--configfile", str(cfg)) == dict.fromkeys(reruns | {"all"}, 1)
 
 
@@ -264,19 +417,20 @@ def test_force_study_change_reruns_only_its_jobs(tiny, change, reruns):
 def test_sweep_change_reruns_only_its_simulations(tiny):
     # the potential sweep's fixed ionic strength: its one point moves from (1 M, 50 mV) to
     # (0.1 M, 50 mV); the ionic-strength sweep still holds (1 M, 50 mV), so exactly one
-    # new simulation, its analysis and everything pooled downstream
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    # new simulation, its analysis and everything pooled downstream; Figure 5 follows the
+    # grid, whose 50 mV row set grows from 0.001, 1 M to 0.001, 0.1, 1 M
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"sweeps.surface_potential.ionic_strength": 0.1})
     out = snakemake(tiny, "-n", "--configfile", str(cfg))
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
-        "simulate": 1, "analyse": 1, "movie": 1, "combine": 1, "figure6": 1, "figure7": 1,
+        "simulate": 1, "analyse": 1, "movie": 1, "combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
         "max_density_figure": 1, "reproduction": 1, "all": 1}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
 
 @pytest.mark.slow
 def test_physical_parameter_reruns_every_simulation(tiny):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"simulation.physics.hamaker_constant": 2.2e-20})
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert jobs["simulate"] == jobs["analyse"] == 2
@@ -285,10 +439,43 @@ def test_physical_parameter_reruns_every_simulation(tiny):
 
 @pytest.mark.slow
 def test_analysis_parameter_reruns_analysis_not_simulation(tiny):
-    cfg = write_config(tiny / "config/changed.yaml", tiny / TINY,
+    cfg = write_config(tiny / "config/changed.yaml", tiny / "config/config.yaml",
                        **{"analysis.gap_threshold": 2e-9})
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert jobs["analyse"] == 2 and "simulate" not in jobs
+
+
+# --- the workflow as a module of another one ----------------------------------------------
+
+MODULE_SNAKEFILE = """\
+configfile: "config/config.yaml"
+
+
+module claysed:
+    snakefile:
+        {snakefile!r}
+    config:
+        config
+
+
+use rule * from claysed as claysed_*
+"""
+
+
+@pytest.mark.slow
+def test_workflow_runs_as_a_module_from_another_directory(tmp_path):
+    """A user's own workflow in another directory that imports this one as a module (what
+    snakedeploy writes): the whole tiny study and its report, outputs in the user's directory."""
+    cwd = tiny_directory(tmp_path / "user")
+    (cwd / "Snakefile").write_text(MODULE_SNAKEFILE.format(snakefile=str(ROOT / "Snakefile")))
+    counts = planned_jobs(cwd)
+    assert counts["claysed_simulate"] == 2 and counts["claysed_all"] == 1
+    snakemake(cwd, "--cores", "2")
+    snakemake(cwd, "--cores", "1", "--report", "results/report.html")
+    for name in ("figures/figure5.png", "tables/reproduction_table.html", "forces/study_barriers.html"):
+        assert (cwd / "results" / name).is_file(), name
+    html = (cwd / "results/report.html").read_text(errors="replace")
+    assert "Reproduction table" in html and "the paper's two sweeps" in html
 
 
 # --- a killed simulation resumes from its checkpoint ------------------------------------

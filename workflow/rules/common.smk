@@ -14,6 +14,8 @@ from claysed.engine import load_config
 from claysed.engine.run import preflight
 from claysed.engine.config import EXPONENT_NUMBER
 from claysed.errors import ConfigError, describe_schema_error
+from claysed.figures import fig5
+from claysed.schema import coerce_to_schema
 
 
 def refuse(message):
@@ -50,14 +52,19 @@ def _exponent_strings_to_float(node):
     return node
 
 
-config.update(_exponent_strings_to_float(config))
+# `--config` values nested in lists or mappings arrive as strings (seeds=[1,2] is
+# ["1", "2"]): read each as the type the schema asks for (claysed.schema).
+SCHEMA_FILE = "../schemas/config.schema.yaml"
+_SCHEMA = yaml.safe_load(Path(workflow.source_path(SCHEMA_FILE)).read_text())
+config.update(coerce_to_schema(_exponent_strings_to_float(config), _SCHEMA))
 try:
-    validate(config, schema="../schemas/config.schema.yaml")
+    validate(config, schema=SCHEMA_FILE)
 except WorkflowError as error:
-    # jsonschema's message names neither the key nor the range; say both on one line
+    # jsonschema's message names neither the key nor the range; say both on one line,
+    # with the unit and the value a slip of unit most likely meant
     if not hasattr(error.__context__, "validator"):
         raise
-    refuse(describe_schema_error(error.__context__))
+    refuse(describe_schema_error(error.__context__, _SCHEMA))
 
 
 def _sorted_plain(node):
@@ -199,14 +206,30 @@ def run_config(wildcards):
 
 
 def _figure5_runs():
+    """Figure 5's trajectories; rows and times follow the grid and the run unless
+    figures.figure5 sets them (claysed.figures.fig5.default_rows, snapshot_times)."""
     f5 = FIGURES["figure5"]
     seed = SEEDS[0] if f5["seed"] is None else int(f5["seed"])
     if seed not in SEEDS:
         refuse(f"figures.figure5.seed = {seed} is not one of seeds {SEEDS}")
+    grid = _grid(SWEEPS)
+    if f5["surface_potential"] is None:
+        potential, rows = fig5.default_rows(grid)
+    else:
+        potential = f5["surface_potential"]
+        at_potential = [(i, p) for i, p in grid if canonical(p) == canonical(potential)]
+        if not at_potential:
+            refuse(
+                f"figures.figure5.surface_potential = {potential!r} V is run at no grid "
+                f"point; grid points: {', '.join(POINTS)}"
+            )
+        rows = fig5.default_rows(at_potential)[1]
+    if f5["ionic_strength"] is not None:
+        rows = f5["ionic_strength"]
     runs = []
-    for ionic in f5["ionic_strength"]:
+    for ionic in rows:
         values = {"ionic_strength": canonical(ionic)}
-        values["surface_potential"] = canonical(f5["surface_potential"])
+        values["surface_potential"] = canonical(potential)
         point = POINT.format(**values)
         if point not in POINT_VALUES:
             refuse(
@@ -217,11 +240,32 @@ def _figure5_runs():
     return runs
 
 
+def _figure5_times():
+    numerics = RUN_CONFIGS[(POINTS[0], SEEDS[0])]["numerics"]
+    try:
+        return fig5.snapshot_times(
+            FIGURES["figure5"]["times"],
+            numerics["duration"],
+            numerics["frame_interval"],
+        )
+    except ConfigError as error:
+        refuse(str(error))
+
+
 FIGURE5_RUNS = _figure5_runs()
-_EXPERIMENTAL = Path(ANALYSIS["experimental_directory"])
+FIGURE5_TIMES = _figure5_times()
+# The workflow's own directory (Snakefile, workflow/, data/), also when Snakemake runs in
+# another working directory or uses this workflow as a module of another one (there
+# `workflow.basedir` is the outer workflow's; `current_basedir` is this file's directory).
+_RULES_DIR = workflow.current_basedir.get_path_or_uri(secret_free=True)
+WORKFLOW_DIR = Path(_RULES_DIR).parent.parent
+# A relative experimental_directory is a directory of this workflow (data/experimental ships
+# with it), not of the working directory; an absolute one is used as it is.
+_EXPERIMENTAL = WORKFLOW_DIR / ANALYSIS["experimental_directory"]
 if not _EXPERIMENTAL.is_dir():
     refuse(
-        f"analysis.experimental_directory = {str(_EXPERIMENTAL)!r} is not a directory "
+        f"analysis.experimental_directory = {ANALYSIS['experimental_directory']!r} "
+        f"({str(_EXPERIMENTAL)!r}) is not a directory "
         "(it must hold the sourced values, data/experimental/README.md)"
     )
 if not list(_EXPERIMENTAL.glob(f"*{CLAIMS_SUFFIX}")):
@@ -240,7 +284,7 @@ EXPERIMENTAL_FILES = sorted(str(p) for p in _EXPERIMENTAL.glob("*.csv"))
 def experimental_directory(wildcards, input):
     """The directory of the sourced values, from the rule's inputs where it has any."""
     files = input.experimental
-    return str(Path(files[0]).parent) if files else ANALYSIS["experimental_directory"]
+    return str(Path(files[0]).parent) if files else str(_EXPERIMENTAL)
 
 
 # The reproduction table (workflow/rules/reproduction.smk).

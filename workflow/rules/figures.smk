@@ -16,6 +16,7 @@ rule figure5:
             f"{RESULTS}/figures/figure5.png",
             caption="../report/figure5.rst",
             category="Aggregation",
+            labels={"item": "Figure 5: snapshots at three ionic strengths"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure5.log",
@@ -24,7 +25,7 @@ rule figure5:
     conda:
         "../envs/claysed.yaml"
     params:
-        times=FIGURES["figure5"]["times"],
+        times=FIGURE5_TIMES,
         panel_width=FIGURES["figure5"]["panel_width"],
         gap_threshold=ANALYSIS["gap_threshold"],
         min_particles=ANALYSIS["min_particles"],
@@ -43,6 +44,7 @@ rule figure6:
             f"{RESULTS}/figures/figure6.png",
             caption="../report/figure6.rst",
             category="Aggregation",
+            labels={"item": "Figure 6: density against size, by ionic strength"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure6.log",
@@ -71,6 +73,7 @@ rule figure7:
             f"{RESULTS}/figures/figure7.png",
             caption="../report/figure7.rst",
             category="Aggregation",
+            labels={"item": "Figure 7: density against size, by surface potential"},
         ),
     log:
         f"{RESULTS}/logs/figures/figure7.log",
@@ -99,6 +102,7 @@ rule max_density_figure:
             f"{RESULTS}/figures/max_density.png",
             caption="../report/max_density.rst",
             category="Aggregation",
+            labels={"item": "Maximum aggregate density per condition"},
         ),
     log:
         f"{RESULTS}/logs/figures/max_density.log",

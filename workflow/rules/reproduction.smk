@@ -13,17 +13,20 @@ rule reproduction:
     input:
         trajectories=expand("{run}/trajectory.nc", run=RUNS),
         experimental=EXPERIMENTAL_FILES,
-        template="workflow/report/reproduction.rst",
+        template=workflow.source_path("../report/reproduction.rst"),
     output:
-        table=report(
-            f"{RESULTS}/tables/reproduction.csv",
+        table=f"{RESULTS}/tables/reproduction.csv",
+        table_page=report(
+            f"{RESULTS}/tables/reproduction_table.html",
             caption="../report/reproduction_table.rst",
             category="Reproduction",
+            labels={"item": "Reproduction table"},
         ),
         html=report(
             f"{RESULTS}/tables/reproduction.html",
             caption="../report/reproduction_page.rst",
             category="Reproduction",
+            labels={"item": "Reproduction: discussion"},
         ),
         rst=f"{RESULTS}/tables/reproduction.rst",
         metrics=f"{RESULTS}/tables/reproduction_runs.csv",
@@ -58,17 +61,20 @@ rule reproduction:
 rule reproduction_presets:
     input:
         tables=REPRODUCTION_TABLES,
-        template="workflow/report/reproduction.rst",
+        template=workflow.source_path("../report/reproduction.rst"),
     output:
-        table=report(
-            "results/reproduction/presets.csv",
+        table="results/reproduction/presets.csv",
+        table_page=report(
+            "results/reproduction/presets_table.html",
             caption="../report/reproduction_table.rst",
             category="Reproduction",
+            labels={"item": "Reproduction table of every preset"},
         ),
         html=report(
             "results/reproduction/presets.html",
             caption="../report/reproduction_page.rst",
             category="Reproduction",
+            labels={"item": "Reproduction across presets: discussion"},
         ),
         rst="results/reproduction/presets.rst",
     log:

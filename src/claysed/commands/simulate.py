@@ -17,9 +17,13 @@ def add_parser(subparsers) -> None:
         "goes on from its last frame to a longer --set numerics.duration=...",
     )
     parser.add_argument("config", type=Path, nargs="?", default=None,
-                        help="run config (YAML); not with --continue-from, which takes the run's own config")
-    parser.add_argument("-o", "--output", type=Path, required=True,
+                        help="run config (YAML; example: config/run.yaml); not with --continue-from, which "
+                             "takes the run's own config")
+    parser.add_argument("-o", "--output", type=Path, default=None,
                         help="trajectory file to write (.nc); its directory is created if missing")
+    parser.add_argument("--print-config", action="store_true",
+                        help="print the complete run config (every key; the defaults without CONFIG, else CONFIG "
+                        "with --set applied) as YAML and exit without running")
     parser.add_argument("--checkpoint", type=Path, default=None,
                         help="checkpoint file (default: OUTPUT with suffix .checkpoint.npz)")
     parser.add_argument("--resume", action="store_true",
@@ -110,11 +114,37 @@ def _continuation(path: Path, overrides: list[str]):
     return config, initial, attrs
 
 
+# top-level keys of the study config (config/config.yaml, read by Snakemake), not of a run
+_STUDY_KEYS = {"simulation", "sweeps", "seeds", "force_study", "analysis", "figures", "reproduction"}
+
+
+def _read_run_config(path: Path) -> dict:
+    import yaml
+
+    from claysed.engine.config import yaml_error_message
+    from claysed.errors import ConfigError
+
+    if not path.is_file():
+        raise ConfigError(f"config file {str(path)!r} does not exist")
+    try:
+        raw = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as error:
+        raise ConfigError(yaml_error_message(path, error)) from None
+    if not isinstance(raw, dict):
+        raise ConfigError(f"config file {str(path)!r} must hold a mapping")
+    if _STUDY_KEYS & set(raw):
+        raise ConfigError(
+            f"config file {str(path)!r} is a study config for snakemake (it has "
+            f"{', '.join(sorted(_STUDY_KEYS & set(raw)))}); a run config has the sections physics, particles, "
+            "domain, numerics and seed: see config/run.yaml or `claysed simulate --print-config`")
+    return raw
+
+
 def run(args: argparse.Namespace) -> int:
     import yaml
 
     from claysed.engine import simulate
-    from claysed.engine.config import load_config, yaml_error_message
+    from claysed.engine.config import load_config
     from claysed.engine.output import to_dataset, write_netcdf
     from claysed.errors import ConfigError
 
@@ -123,19 +153,18 @@ def run(args: argparse.Namespace) -> int:
         if args.config is not None:
             raise ConfigError("give a run config or --continue-from TRAJ, not both (a continued run keeps "
                               "the config its trajectory records)")
+        if args.output is None:
+            raise ConfigError("claysed simulate --continue-from needs -o OUTPUT (it may be the same file)")
         config, initial, previous = _continuation(args.continue_from, args.set)
     else:
-        if args.config is None:
-            raise ConfigError("give a run config (YAML), or --continue-from TRAJ to extend a finished run")
-        if not args.config.is_file():
-            raise ConfigError(f"config file {str(args.config)!r} does not exist")
-        try:
-            raw = yaml.safe_load(args.config.read_text()) or {}
-        except yaml.YAMLError as error:
-            raise ConfigError(yaml_error_message(args.config, error)) from None
-        if not isinstance(raw, dict):
-            raise ConfigError(f"config file {str(args.config)!r} must hold a mapping")
+        raw = {} if args.config is None else _read_run_config(args.config)
         config = load_config(_apply_overrides(raw, args.set))
+        if args.print_config:
+            sys.stdout.write(yaml.safe_dump(config.to_dict(), sort_keys=False))
+            return 0
+        if args.config is None or args.output is None:
+            raise ConfigError("claysed simulate needs a run config and -o OUTPUT (or --print-config); "
+                              "example: claysed simulate config/run.yaml -o trajectory.nc")
     checkpoint = args.checkpoint or args.output.with_suffix(".checkpoint.npz")
     if args.resume and not checkpoint.exists():
         hint = (f"{str(args.output)!r} is a finished run: extend it with --continue-from {args.output} "
