@@ -34,10 +34,12 @@ from claysed.analysis.clusters import (
     DEFAULT_GAP_THRESHOLD,
     check_aggregate_source,
     connecting_gap,
+    describe_source,
     find_aggregates,
     labels_from_ids,
     unwrap_aggregate,
 )
+from claysed.analysis.energy import DEFAULT_WELL_DEPTH_KT, check_well_depth, well_labels
 from claysed.analysis.geometry import enclosing_circle
 from claysed.errors import ConfigError
 
@@ -199,7 +201,9 @@ def aggregate_table(x, y, radius, time, box_width: float, periodic_x: bool,
                     min_particles: int = DEFAULT_MIN_PARTICLES,
                     density_definition: str = DEFAULT_DENSITY_DEFINITION,
                     run_info: dict | None = None,
-                    aggregate_source: str = DEFAULT_AGGREGATE_SOURCE, aggregate_id=None):
+                    aggregate_source: str = DEFAULT_AGGREGATE_SOURCE, aggregate_id=None,
+                    pair_physics=None, surface_potential=None,
+                    well_depth_kT: float = DEFAULT_WELL_DEPTH_KT):
     """Tidy per-aggregate, per-frame table and the per-frame time series of one run.
 
     Parameters
@@ -208,9 +212,12 @@ def aggregate_table(x, y, radius, time, box_width: float, periodic_x: bool,
         Centres [m] per frame.  radius : array (N,) [m].  time : array (T,) [s].
     run_info : dict, optional
         Values of :data:`RUN_COLUMNS` (and anything else) repeated on every row.
-    aggregate_source : {"gap", "engine"}
-        ``"gap"`` (default, the paper's rule) or ``"engine"``: aggregates are the groups of
-        ``aggregate_id`` (T, N), the engine's rigid clusters, which must then be given.
+    aggregate_source : {"gap", "engine", "energy"}
+        ``"gap"`` (default, the paper's rule); ``"engine"``: aggregates are the groups of
+        ``aggregate_id`` (T, N), the engine's rigid clusters, which must then be given;
+        ``"energy"``: the well rule, pairs whose energy is below ``-well_depth_kT`` kT
+        (:func:`claysed.analysis.energy.well_labels`), which needs ``pair_physics``
+        (:class:`claysed.analysis.energy.PairPhysics`) and ``surface_potential`` (N,) [V].
 
     Returns
     -------
@@ -233,16 +240,26 @@ def aggregate_table(x, y, radius, time, box_width: float, periodic_x: bool,
         aggregate_id = np.atleast_2d(np.asarray(aggregate_id))
         if aggregate_id.shape != x.shape:
             raise ConfigError(f"aggregate_id must be (time, particle) = {x.shape}; got {aggregate_id.shape}")
+    if aggregate_source == "energy":
+        check_well_depth(well_depth_kT)
+        if pair_physics is None or surface_potential is None:
+            raise ConfigError("aggregate_source 'energy' needs the run's pair_physics and "
+                              "surface_potential")
     if time.size > 1 and np.any(np.diff(time) <= 0):
         raise ConfigError("trajectory times must be strictly increasing")
     mass = solid_density * (4.0 / 3.0) * np.pi * radius**3
     frames, series = [], []
     prev_labels = None
     for k in range(time.size):
+        ids = None
+        if aggregate_source == "engine":
+            ids = aggregate_id[k]
+        elif aggregate_source == "energy":
+            ids = well_labels(x[k], y[k], radius, surface_potential, box_width, periodic_x,
+                              pair_physics, well_depth_kT)
         table, labels = frame_aggregates(
             x[k], y[k], radius, box_width, periodic_x, solid_density, water_density,
-            gap_threshold, min_particles, density_definition,
-            aggregate_ids=aggregate_id[k] if aggregate_source == "engine" else None,
+            gap_threshold, min_particles, density_definition, aggregate_ids=ids,
         )
         velocity = np.full(len(table), np.nan)
         parent = np.full(len(table), -1, dtype=np.int64)
@@ -282,6 +299,8 @@ def aggregate_table(x, y, radius, time, box_width: float, periodic_x: bool,
     info.setdefault("solid_density", solid_density)
     info.setdefault("water_density", water_density)
     info.setdefault("aggregate_source", aggregate_source)
+    info.setdefault("aggregate_definition",
+                    describe_source(aggregate_source, gap_threshold, well_depth_kT))
     for df in (aggregates, timeseries):
         for pos, (key, value) in enumerate(info.items()):
             df.insert(pos, key, value)

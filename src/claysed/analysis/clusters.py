@@ -10,7 +10,8 @@ The gap rule is the default and the paper's definition.  :func:`labels_from_ids`
 other source of aggregates (``analysis.aggregate_source: engine``): any per-particle
 cluster label, such as the ``aggregate_id`` a trajectory file may carry (the engine's rigid
 clusters, which include pairs bonded in a secondary minimum at gaps of ~1.5-80 nm, beyond
-the 10 Å rule).  Such members need not be connected by gaps below ``gap_threshold``;
+the 10 Å rule).  The third source, the well rule (pair energy below -n kT), lives in
+:mod:`claysed.analysis.energy`; it reuses :func:`pair_gaps` and :func:`components`.  Such members need not be connected by gaps below ``gap_threshold``;
 :func:`connecting_gap` gives the gap that does connect them, for unwrapping.
 """
 
@@ -24,7 +25,7 @@ from scipy.spatial import cKDTree
 from claysed.errors import ConfigError
 
 DEFAULT_GAP_THRESHOLD = 1e-9  # m (10 Å, Lu et al. 2008)
-AGGREGATE_SOURCES = ("gap", "engine")
+AGGREGATE_SOURCES = ("gap", "engine", "energy")
 DEFAULT_AGGREGATE_SOURCE = "gap"
 
 
@@ -52,12 +53,69 @@ def _check_arrays(x, y, radius):
     return x, y, radius
 
 
+def describe_source(source: str, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
+                    well_depth_kT: float = 10.0) -> str:
+    """One line naming an aggregate definition, for every figure and table that uses it:
+    ``"gap rule: gap < 10 Å"``, ``"well rule: U < −10 kT"``, ``"engine clusters"``."""
+    check_aggregate_source(source)
+    if source == "gap":
+        return f"gap rule: gap < {gap_threshold * 1e10:.3g} Å"
+    if source == "energy":
+        return f"well rule: U < −{well_depth_kT:g} kT"
+    return "engine clusters (aggregate_id)"
+
+
 def minimum_image(dx, box_width: float, periodic_x: bool):
     """Horizontal separation ``dx`` [m] folded to [-box_width/2, box_width/2) if periodic."""
     dx = np.asarray(dx, dtype=float)
     if not periodic_x:
         return dx
     return dx - box_width * np.round(dx / box_width)
+
+
+def pair_gaps(x, y, radius, box_width: float, periodic_x: bool, max_gap: float):
+    """Pairs ``(i, j)``, ``i < j``, whose surface gap is below ``max_gap``, and those gaps.
+
+    Parameters as :func:`bonded_pairs` (``max_gap`` [m] in place of ``gap_threshold``).
+
+    Returns
+    -------
+    pairs : array (M, 2) of int
+        Sorted by ``i``, then ``j``.
+    gaps : array (M,)
+        Surface gaps ``|p_i - p_j| - r_i - r_j`` [m] (minimum image in x when periodic;
+        negative for overlapping discs).
+    """
+    x, y, radius = _check_arrays(x, y, radius)
+    if max_gap < 0 or not np.isfinite(max_gap):
+        raise ConfigError(f"gap_threshold must be a finite non-negative length; got {max_gap}")
+    n = x.size
+    if n < 2:
+        return np.empty((0, 2), dtype=np.int64), np.empty(0)
+    cutoff = 2.0 * float(np.max(radius)) + max_gap
+    if periodic_x:
+        if box_width <= 0:
+            raise ConfigError(f"box_width must be positive; got {box_width}")
+        xw = np.mod(x, box_width)
+        xw[xw >= box_width] = 0.0  # mod can round up to box_width
+        # y is not periodic: give the tree a period far larger than any separation.
+        ymin = float(np.min(y))
+        span = float(np.max(y) - ymin)
+        points = np.column_stack([xw, y - ymin])
+        boxsize = [box_width, 2.0 * span + 4.0 * cutoff + 1.0]
+        tree = cKDTree(points, boxsize=boxsize)
+    else:
+        tree = cKDTree(np.column_stack([x, y]))
+    pairs = tree.query_pairs(cutoff, output_type="ndarray")
+    if pairs.size == 0:
+        return np.empty((0, 2), dtype=np.int64), np.empty(0)
+    i, j = np.minimum(pairs[:, 0], pairs[:, 1]), np.maximum(pairs[:, 0], pairs[:, 1])
+    dx = minimum_image(x[j] - x[i], box_width, periodic_x)
+    gap = np.hypot(dx, y[j] - y[i]) - radius[i] - radius[j]
+    keep = gap < max_gap
+    out, gap = np.column_stack([i, j])[keep], gap[keep]
+    order = np.lexsort((out[:, 1], out[:, 0]))
+    return out[order].astype(np.int64), gap[order]
 
 
 def bonded_pairs(x, y, radius, box_width: float, periodic_x: bool,
@@ -83,39 +141,17 @@ def bonded_pairs(x, y, radius, box_width: float, periodic_x: bool,
         Candidate pairs come from a k-d tree query within ``2 max(radius) + gap_threshold``
         (``boxsize`` makes the tree periodic in x), then are filtered by the true gap.
     """
-    x, y, radius = _check_arrays(x, y, radius)
-    if gap_threshold < 0 or not np.isfinite(gap_threshold):
-        raise ConfigError(f"gap_threshold must be a finite non-negative length; got {gap_threshold}")
-    n = x.size
-    if n < 2:
-        return np.empty((0, 2), dtype=np.int64)
-    points = np.column_stack([x, y])
-    if periodic_x:
-        if box_width <= 0:
-            raise ConfigError(f"box_width must be positive; got {box_width}")
-        xw = np.mod(x, box_width)
-        xw[xw >= box_width] = 0.0  # mod can round up to box_width
-        points = np.column_stack([xw, y])
-        # y is not periodic: give the tree a period far larger than any separation.
-        ymin = float(np.min(y))
-        span = float(np.max(y) - ymin)
-        cutoff = 2.0 * float(np.max(radius)) + gap_threshold
-        points[:, 1] = y - ymin
-        boxsize = [box_width, 2.0 * span + 4.0 * cutoff + 1.0]
-        tree = cKDTree(points, boxsize=boxsize)
-    else:
-        tree = cKDTree(points)
-        cutoff = 2.0 * float(np.max(radius)) + gap_threshold
-    pairs = tree.query_pairs(cutoff, output_type="ndarray")
-    if pairs.size == 0:
-        return np.empty((0, 2), dtype=np.int64)
-    i, j = pairs[:, 0], pairs[:, 1]
-    dx = minimum_image(x[j] - x[i], box_width, periodic_x)
-    dy = y[j] - y[i]
-    gap = np.hypot(dx, dy) - radius[i] - radius[j]
-    keep = gap < gap_threshold
-    out = np.column_stack([np.minimum(i, j), np.maximum(i, j)])[keep]
-    return out[np.lexsort((out[:, 1], out[:, 0]))].astype(np.int64)
+    return pair_gaps(x, y, radius, box_width, periodic_x, gap_threshold)[0]
+
+
+def components(num_particles: int, pairs) -> np.ndarray:
+    """Canonical labels 0..K-1 of the connected components of the graph of ``pairs``
+    (numbered in order of each component's lowest particle index; singletons included)."""
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    n = int(num_particles)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    return labels_from_ids(labels)
 
 
 def find_aggregates(x, y, radius, box_width: float, periodic_x: bool,
@@ -130,16 +166,7 @@ def find_aggregates(x, y, radius, box_width: float, periodic_x: bool,
         label (the minimum particle count for an "aggregate" is applied by the tables).
     """
     x, y, radius = _check_arrays(x, y, radius)
-    n = x.size
-    pairs = bonded_pairs(x, y, radius, box_width, periodic_x, gap_threshold)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
-    # canonical numbering: by first occurrence
-    _, first = np.unique(labels, return_index=True)
-    order = np.argsort(first)
-    remap = np.empty_like(order)
-    remap[order] = np.arange(order.size)
-    return remap[labels].astype(np.int64)
+    return components(x.size, bonded_pairs(x, y, radius, box_width, periodic_x, gap_threshold))
 
 
 def unwrap_aggregate(x, y, radius, members, box_width: float, periodic_x: bool,

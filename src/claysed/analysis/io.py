@@ -29,6 +29,7 @@ from claysed.analysis.clusters import (
     DEFAULT_GAP_THRESHOLD,
     check_aggregate_source,
 )
+from claysed.analysis.energy import DEFAULT_WELL_DEPTH_KT, PairPhysics
 from claysed.analysis.tables import column_attrs
 from claysed.errors import ConfigError
 
@@ -75,11 +76,14 @@ def _attr(ds, name, default=np.nan):
 def analyse_dataset(ds, run: str = "", gap_threshold: float = DEFAULT_GAP_THRESHOLD,
                     min_particles: int = DEFAULT_MIN_PARTICLES,
                     density_definition: str = DEFAULT_DENSITY_DEFINITION,
-                    aggregate_source: str = DEFAULT_AGGREGATE_SOURCE):
+                    aggregate_source: str = DEFAULT_AGGREGATE_SOURCE,
+                    well_depth_kT: float = DEFAULT_WELL_DEPTH_KT):
     """Aggregate tables of one trajectory Dataset; see :func:`aggregate_table`.
 
     ``aggregate_source="engine"`` takes aggregates from the Dataset's ``aggregate_id``
-    instead of the gap rule, and raises ConfigError if it has none.
+    instead of the gap rule, and raises ConfigError if it has none; ``"energy"`` applies
+    the well rule with the run's own force laws (its ``physics.*`` attributes and
+    per-particle ``surface_potential``).
     """
     check_density_definition(density_definition)
     check_aggregate_source(aggregate_source)
@@ -90,6 +94,10 @@ def analyse_dataset(ds, run: str = "", gap_threshold: float = DEFAULT_GAP_THRESH
         if ds["aggregate_id"].dims != ("time", "particle"):
             raise ConfigError(f"aggregate_id must have dims (time, particle); got {ds['aggregate_id'].dims}")
         aggregate_id = ds["aggregate_id"].to_numpy()
+    well = {}
+    if aggregate_source == "energy":
+        well = dict(pair_physics=PairPhysics.from_attrs(ds.attrs),
+                    surface_potential=particle_potentials(ds), well_depth_kT=well_depth_kT)
     solid_density = float(_attr(ds, "solid_density", constants.KAOLINITE_DENSITY))
     water_density = float(_attr(ds, "water_density", constants.WATER_DENSITY))
     run_info = {
@@ -104,18 +112,30 @@ def analyse_dataset(ds, run: str = "", gap_threshold: float = DEFAULT_GAP_THRESH
         ds["x"].to_numpy(), ds["y"].to_numpy(), ds["radius"].to_numpy(), time,
         float(_attr(ds, "box_width")), bool(int(_attr(ds, "periodic_x"))),
         solid_density, water_density, gap_threshold, min_particles, density_definition,
-        run_info, aggregate_source, aggregate_id,
+        run_info, aggregate_source, aggregate_id, **well,
     )
+
+
+def particle_potentials(ds):
+    """Per-particle surface potentials [V]: the ``surface_potential`` variable, else the
+    run's ``surface_potential`` attribute for every particle."""
+    if "surface_potential" in ds.data_vars:
+        return ds["surface_potential"].to_numpy().astype(float)
+    if "surface_potential" not in ds.attrs:
+        raise ConfigError("the well rule needs surface potentials: the trajectory has neither "
+                          "a surface_potential variable nor attribute")
+    return np.full(ds.sizes["particle"], float(_attr(ds, "surface_potential")))
 
 
 def analyse_trajectory(path, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
                        min_particles: int = DEFAULT_MIN_PARTICLES,
                        density_definition: str = DEFAULT_DENSITY_DEFINITION,
-                       aggregate_source: str = DEFAULT_AGGREGATE_SOURCE):
+                       aggregate_source: str = DEFAULT_AGGREGATE_SOURCE,
+                       well_depth_kT: float = DEFAULT_WELL_DEPTH_KT):
     """Read ``path`` and return ``(aggregates, timeseries)``; ``run`` is the file stem."""
     ds = read_trajectory(path)
     return analyse_dataset(ds, Path(path).stem, gap_threshold, min_particles, density_definition,
-                           aggregate_source)
+                           aggregate_source, well_depth_kT)
 
 
 def write_text_atomic(path, text: str) -> None:

@@ -16,6 +16,7 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "frame": ("1", "frame index in the trajectory"),
     "aggregate_label": ("1", "aggregate label within the frame (gap rule or engine aggregate_id)"),
     "aggregate_source": ("1", "where aggregates come from: gap rule or the engine's aggregate_id"),
+    "aggregate_definition": ("1", "the aggregate definition in words (gap rule, well rule or engine)"),
     "num_particles": ("1", "number of member particles"),
     "solid_mass": ("kg", "solid mass, discs taken as spheres of the particle radius"),
     "centroid_x": ("m", "mass-weighted centroid, horizontal"),
