@@ -17,6 +17,9 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/reproduction.smk"
+include: "workflow/rules/definitions.smk"
+include: "workflow/rules/sensitivity.smk"
+include: "workflow/rules/presets.smk"
 
 
 localrules:
@@ -39,3 +42,6 @@ rule all:
         f"{RESULTS}/tables/max_density.csv",
         # the claim-by-claim reproduction table (issue 7), for the study and for each preset
         f"{RESULTS}/tables/reproduction.csv",
+        # contacts, time series, other aggregate definitions, sensitivity (issue 17)
+        DEFINITION_OUTPUTS,
+        SENSITIVITY_OUTPUTS,

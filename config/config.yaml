@@ -188,6 +188,18 @@ sweeps:
     values: [0.05, 0.10, 0.15, 0.20, 0.25]
     # The fixed ionic strength [mol/L] of this sweep.
     ionic_strength: 1.0
+  # Sensitivity: other simulation parameters (<section>.<key> of `simulation`), each swept
+  # alone at one grid point (ionic_strength, surface_potential) over `seeds`; the grid
+  # point's own runs give the point at the parameter's value in `simulation`.  Outputs:
+  # results/sensitivity/<name>=<value>/<point>/seed=<s>/, figures/sensitivity.png.  The
+  # setup the paper never states moves the result most: the area fraction.  Two extra
+  # values x 3 seeds = 6 runs at 1 M, 50 mV (docs/analysis.md); `parameters: []` runs none.
+  sensitivity:
+    ionic_strength: 1.0
+    surface_potential: 0.05
+    parameters:
+      - name: domain.area_fraction
+        values: [0.05, 0.2]
 
 # Replicate seeds: each gives its own initial positions and diameters; statistics pool over
 # them.  Three is the minimum for a spread; add seeds to narrow the binned means.
@@ -212,6 +224,15 @@ analysis:
   # bonded in a secondary minimum at 1.5-80 nm, beyond the 10 A rule).  The reproduction
   # table reports both whatever this says.
   aggregate_source: gap
+  # The well rule (aggregate_source "energy"): two particles belong together when their pair
+  # energy, from the run's own force laws, is below -well_depth_kT kT.  A well of n kT holds
+  # a Brownian pair for ~exp(n) relaxation times; 10 kT outlasts the 7 s run
+  # (docs/analysis.md, "Well rule").
+  well_depth_kT: 10.0
+  # Definitions whose Figures 6, 7 and max density are drawn too (results/figures/<source>/,
+  # results/tables/<source>/), beside those of aggregate_source.  The time series and the
+  # sensitivity figure always show gap, energy and engine.
+  extra_sources: [energy]
 
 # The reproduction table (issue 7; docs/analysis.md "Reproduction table"): each claim of the
 # paper (data/experimental/lu2008_text_claims.csv) against ours, with a verdict computed

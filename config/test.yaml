@@ -32,6 +32,13 @@ sweeps:
   surface_potential:
     values: [0.05]
     ionic_strength: 1.0
+  # one sensitivity value at (1 M, 50 mV): one extra run
+  sensitivity:
+    ionic_strength: 1.0
+    surface_potential: 0.05
+    parameters:
+      - name: domain.area_fraction
+        values: [0.2]
 
 seeds: [1]
 

@@ -30,6 +30,7 @@ QUANTITIES: dict[str, tuple[str, str, str, float]] = {
     "aggregate_size": ("m", "aggregate diameter (fitted circle)", "µm", 1e6),
     "aggregate_density": ("kg m-3", "aggregate bulk density (solid + pore water)", "g/cm³", 1e-3),
     "settling_velocity": ("m s-1", "settling velocity", "µm/s", 1e6),
+    "area_fraction": ("1", "solid area fraction of the discs", "1", 1.0),
 }
 
 

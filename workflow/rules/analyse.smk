@@ -25,6 +25,7 @@ rule analyse:
         min_particles=ANALYSIS["min_particles"],
         density_definition=ANALYSIS["density_definition"],
         aggregate_source=ANALYSIS["aggregate_source"],
+        well_depth_kT=ANALYSIS["well_depth_kT"],
     script:
         "../scripts/analyse.py"
 

@@ -37,6 +37,7 @@ rule figure6:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(
@@ -65,6 +66,7 @@ rule figure7:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(
@@ -93,6 +95,7 @@ rule max_density_figure:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(

@@ -227,6 +227,25 @@ properties:
           values: {description: "surface potentials [V]", type: array, items: {type: number, minimum: -1, maximum: 1}, minItems: 1, default: [0.05, 0.10, 0.15, 0.20, 0.25]}
           ionic_strength: {description: "fixed ionic strength of this sweep [mol/L]", type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0}
         additionalProperties: false
+      sensitivity:
+        description: one-at-a-time sweeps of other simulation parameters around one grid point
+        type: object
+        default: {}
+        properties:
+          ionic_strength: {description: "ionic strength of the sensitivity runs [mol/L]; with surface_potential a grid point", type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0}
+          surface_potential: {description: "surface potential of the sensitivity runs [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
+          parameters:
+            description: "each {name: <section>.<key> of simulation, values: [...]} is one sweep; [] runs none"
+            type: array
+            default: [{name: domain.area_fraction, values: [0.05, 0.2]}]
+            items:
+              type: object
+              properties:
+                name: {type: string, pattern: "^(physics|particles|domain|numerics)[.][a-z_]+$"}
+                values: {type: array, items: {type: number}, minItems: 1}
+              required: [name, values]
+              additionalProperties: false
+        additionalProperties: false
     additionalProperties: false
   seeds:
     description: replicate seeds [1]
@@ -244,7 +263,9 @@ properties:
       density_definition: {description: "solid fraction behind aggregate_density", type: string, enum: [area2d, sphere3d, gyration], default: area2d}
       frame: {description: "frames pooled in Figures 6, 7 and the comparison", type: string, enum: [last, all], default: last}
       experimental_directory: {description: "directory of sourced values (CSV)", type: string, default: data/experimental}
-      aggregate_source: {description: "gap (the paper's 10 A rule on positions) or engine (the trajectory's aggregate_id)", type: string, enum: [gap, engine], default: gap}
+      aggregate_source: {description: "gap (the paper's 10 A rule on positions), energy (the well rule) or engine (the trajectory's aggregate_id)", type: string, enum: [gap, engine, energy], default: gap}
+      well_depth_kT: {description: "the well rule: a pair belongs together when its pair energy is below -well_depth_kT kT [1]", type: number, exclusiveMinimum: 0, default: 10.0}
+      extra_sources: {description: "aggregate definitions whose Figures 6, 7 and max density the study draws besides aggregate_source's", type: array, items: {type: string, enum: [gap, engine, energy]}, uniqueItems: true, default: [energy]}
     additionalProperties: false
   reproduction:
     description: the reproduction table (claims of the paper against ours; docs/analysis.md)

@@ -30,12 +30,40 @@ def condition_text(name: str, value: float) -> str:
     return f"{symbol} = {value * quantities.display_factor(name):g} {unit}"
 
 
-def no_aggregates_text(name: str, values) -> str:
-    """"no aggregates: I = 0.001, 0.01 mol/L" for the condition values (SI) of ``name``."""
+def no_aggregates_text(name: str, values, notes=None, other=None) -> str:
+    """"no aggregates: I = 0.001, 0.01 mol/L" for the condition values (SI) of ``name``.
+
+    ``notes`` (``{(ionic_strength, surface_potential): text}``, from
+    :func:`claysed.analysis.contacts.empty_notes`) and ``other`` (``{name of the other
+    condition: its value}`` of this panel or line) add why, in numbers, condition by
+    condition: "no aggregates: I = 0.001 mol/L (0 pairs within 10 Å; 190 pairs bound ...)".
+    """
     symbol = {"ionic_strength": "I", "surface_potential": "ψ"}.get(name, name)
     factor = quantities.display_factor(name)
-    return "no aggregates: " + style.values_text(symbol, [v * factor for v in values],
-                                                 quantities.QUANTITIES[name][2])
+    unit = quantities.QUANTITIES[name][2]
+    if not notes or not other:
+        return "no aggregates: " + style.values_text(symbol, [v * factor for v in values], unit)
+    parts = []
+    (other_value,) = other.values()
+    for v in values:
+        key = ((v, other_value) if name == "ionic_strength" else (other_value, v))
+        note = condition_note(notes, key)
+        text = style.values_text(symbol, [v * factor], unit)
+        parts.append(f"{text} ({note})" if note else text)
+    return "no aggregates: " + "; ".join(parts)
+
+
+def condition_note(notes, condition) -> str | None:
+    """The note of ``condition`` = (ionic_strength, surface_potential), if ``notes`` has one."""
+    return next((t for k, t in (notes or {}).items() if np.allclose(k, condition)), None)
+
+
+def definition_text(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None) -> str:
+    """"aggregates: gap rule: gap < 10 Å" from the tables' ``aggregate_definition``."""
+    for table in (timeseries, aggregates):
+        if table is not None and "aggregate_definition" in table and len(table):
+            return "aggregates: " + "; ".join(pd.unique(table["aggregate_definition"].dropna()))
+    return "aggregates: definition not recorded in the tables"
 
 
 def panel_title(head: str | None, note: str | None, width_inches: float) -> str:
@@ -54,7 +82,8 @@ def _conditions(aggregates, timeseries, column):
 
 
 def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFrame | None = None,
-                        experimental=None, frame: str = "last", panel_width: float = 4.2):
+                        experimental=None, frame: str = "last", panel_width: float = 4.2,
+                        notes=None):
     """Density against size, one colour per value of ``by``; facets for the other condition.
 
     Parameters
@@ -68,6 +97,9 @@ def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFr
     experimental : ExperimentalData, optional
         Digitised curves to draw beside ours.
     frame : "last" or "all"
+    notes : dict, optional
+        ``{(ionic_strength, surface_potential): text}`` printed beside each condition
+        without aggregates (:func:`claysed.analysis.contacts.empty_notes`).
     """
     import matplotlib.pyplot as plt
 
@@ -122,18 +154,21 @@ def density_size_figure(aggregates: pd.DataFrame, by: str, timeseries: pd.DataFr
             ax.text(0.5, 0.5, "no aggregates", transform=ax.transAxes, ha="center", va="center")
         # above the axes, not in them: the note never covers a point, for any number of panels
         ax.set_title(panel_title(None if pd.isna(facet) else condition_text(other, facet),
-                                 no_aggregates_text(by, missing) if missing else None,
+                                 no_aggregates_text(by, missing, notes, None if pd.isna(facet)
+                                                    else {other: facet}) if missing else None,
                                  panel_width * 0.85), fontsize="small")
         ax.set_xlabel(quantities.label("aggregate_size"))
         if ax.get_legend_handles_labels()[0]:
             # density falls with size, so the upper right is where points are fewest
             ax.legend(fontsize="x-small", frameon=False, loc="upper right")
     axes[0, 0].set_ylabel(style.label_lines(quantities.label("aggregate_density")))
-    style.footnote(fig, "dashed: fitted ρ − ρ_w ∝ L^(D_f − 3); bars: binned mean ± 1 s.d.")
+    style.footnote(fig, f"{definition_text(aggregates, timeseries)}\n"
+                        "dashed: fitted ρ − ρ_w ∝ L^(D_f − 3); bars: binned mean ± 1 s.d.")
     return fig
 
 
 def figure6(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None,
-            experimental=None, frame: str = "last"):
+            experimental=None, frame: str = "last", notes=None):
     """Figure 6 style: density against size by ionic strength (see module docstring)."""
-    return density_size_figure(aggregates, "ionic_strength", timeseries, experimental, frame)
+    return density_size_figure(aggregates, "ionic_strength", timeseries, experimental, frame,
+                               notes=notes)

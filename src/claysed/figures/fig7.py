@@ -12,6 +12,7 @@ from claysed.figures.fig6 import density_size_figure
 
 
 def figure7(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None,
-            experimental=None, frame: str = "last"):
+            experimental=None, frame: str = "last", notes=None):
     """Figure 7 style: density against size by surface potential."""
-    return density_size_figure(aggregates, "surface_potential", timeseries, experimental, frame)
+    return density_size_figure(aggregates, "surface_potential", timeseries, experimental, frame,
+                               notes=notes)

@@ -19,8 +19,8 @@ from claysed import quantities
 from claysed.analysis.aggregates import final_frame
 from claysed.analysis.statistics import valid_aggregates
 from claysed.figures import style
-from claysed.figures.fig6 import (CONDITIONS, _conditions, condition_text, no_aggregates_text,
-                                  panel_title)
+from claysed.figures.fig6 import (CONDITIONS, _conditions, condition_note, condition_text,
+                                  definition_text, panel_title)
 
 
 # the maximum over seeds: an open ring (the seed dot inside it stays visible), joined by a line
@@ -41,8 +41,11 @@ def max_density_table(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None 
 
 
 def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None = None,
-                       experimental=None):
-    """Two panels: maximum density vs ionic strength (log axis) and vs surface potential."""
+                       experimental=None, notes=None):
+    """Two panels: maximum density vs ionic strength (log axis) and vs surface potential.
+
+    ``notes``: ``{(ionic_strength, surface_potential): text}`` printed beside each
+    condition without aggregates (:func:`claysed.analysis.contacts.empty_notes`)."""
     import matplotlib.pyplot as plt
 
     style.apply()
@@ -71,11 +74,18 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
         if not per_run.dropna(subset=["max_aggregate_density"]).empty:  # what the marks mean
             ax.plot([], [], color="0.35", label="ring: maximum over seeds", **RING)
             ax.scatter([], [], color="0.35", label="dot: one seed", **DOT)
-        empty = per_run.groupby(by)["max_aggregate_density"].apply(lambda s: s.isna().all())
-        empty_values = [v for v, e in empty.items() if e]
+        empty = per_run.groupby([by, other])["max_aggregate_density"].apply(
+            lambda s: s.isna().all())
+        empty_pairs = [k for k, e in empty.items() if e]
         # above the axes, not in them: the note never covers a point or a star
-        ax.set_title(panel_title(None, no_aggregates_text(by, empty_values) if empty_values
-                                 else None, panel_width * 0.85), fontsize="small")
+        texts = []
+        for v, o in empty_pairs:
+            cond = (v, o) if by == "ionic_strength" else (o, v)
+            text = f"{condition_text(by, v)}, {condition_text(other, o)}"
+            extra = condition_note(notes, cond)
+            texts.append(f"{text} ({extra})" if extra else text)
+        note = "no aggregates: " + "; ".join(texts) if texts else None
+        ax.set_title(panel_title(None, note, panel_width * 0.85), fontsize="small")
         if per_run["max_aggregate_density"].isna().all():
             ax.text(0.5, 0.5, "no aggregates", transform=ax.transAxes, ha="center", va="center")
         if experimental is not None:
@@ -97,4 +107,5 @@ def max_density_figure(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize="x-small", frameon=False, loc="best")  # few points: cheap
     axes[0].set_ylabel(style.label_lines("maximum " + quantities.label("aggregate_density")))
+    style.footnote(fig, definition_text(aggregates, timeseries))
     return fig
