@@ -422,3 +422,27 @@ def test_preset_outputs_stay_in_their_own_directory(path, tmp_path):
     files = [f.strip() for line in outputs for f in line.split(",")]
     assert files and all(f.startswith(f"results/presets/{path.stem}/") for f in files), files[:5]
     assert f"results/presets/{path.stem}/tables/reproduction.csv" in files
+
+
+def test_discussion_names_the_models_that_reproduce_each_claim(claims):
+    # the paper's numbers under the well rule, 20 % off under the gap rule: the page says
+    # claim by claim that the well rule (and not the gap rule) reproduces it
+    good = hand_metrics(paper_like(), sources=("energy",))
+    bad = hand_metrics({k: 1.2 * v for k, v in paper_like().items()}, sources=("gap",))
+    metrics = pd.concat([good, bad], ignore_index=True)
+    table = reproduction_table(metrics, claims, I_SWEEP, P_SWEEP, TOL, "hand")
+    physics = load_config({}).to_dict()["physics"]
+    info = {"duration": 7.0, "min_particles": [2], "tolerances": TOL.__dict__,
+            "time_scales": [{"diameter": 1e-6, "stokes_velocity": 1e-6, "distance": 7e-6,
+                             "box_height": 6e-5, "share_of_height": 0.12}]}
+    from claysed.analysis.reproduction import discussion_context
+    context = discussion_context([{"name": "hand", "note": "", "table": table, "metrics": metrics,
+                                   "barriers": barrier_table(physics, [(1.0, 0.05)]), "info": info}])
+    entry = next(s for s in context["survive"] if s["claim"] == "max density rises with ionic strength")
+    assert entry["reproduced_by"] == ["hand (energy, ≥2)"]
+    assert "gap" not in entry["reproduced_text"]
+    text = render_discussion((ROOT / "workflow/report/reproduction.rst").read_text(), [
+        {"name": "hand", "note": "", "table": table, "metrics": metrics,
+         "barriers": barrier_table(physics, [(1.0, 0.05)]), "info": info}])
+    assert "Which model reproduces which claim" in text and "hand (energy, ≥2)" in text
+    assert "Under the well rule the share" in text

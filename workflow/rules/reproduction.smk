@@ -42,6 +42,7 @@ rule reproduction:
         runs=[run.removeprefix(f"{RESULTS}/runs/") for run in RUNS],
         min_particles=REPRODUCTION_MIN_PARTICLES,
         gap_threshold=ANALYSIS["gap_threshold"],
+        well_depth_kT=ANALYSIS["well_depth_kT"],
         density_definition=ANALYSIS["density_definition"],
         top_fraction=REPRODUCTION["top_fraction"],
         tolerances=_sorted_plain(REPRODUCTION_TOLERANCES),

@@ -18,7 +18,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the lo
 logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(message)s")
 p, out = snakemake.params, snakemake.output
 options = dict(min_particles=p.min_particles, gap_threshold=p.gap_threshold,
-               density_definition=p.density_definition, top_fraction=p.top_fraction)
+               density_definition=p.density_definition, top_fraction=p.top_fraction,
+               well_depth_kT=p.well_depth_kT)
 metrics, heights = [], []
 for path, run in zip(snakemake.input.trajectories, p.runs):
     ds = read_trajectory(path)

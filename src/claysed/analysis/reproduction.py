@@ -143,7 +143,8 @@ def run_metrics(x, y, radius, time, box_width: float, periodic_x: bool,
                 min_particles=(2,), aggregate_id=None,
                 gap_threshold: float = DEFAULT_GAP_THRESHOLD,
                 density_definition: str = "area2d", top_fraction: float = 0.5,
-                size_range=(2e-6, 14e-6), decrease_size: float = 15e-6) -> pd.DataFrame:
+                size_range=(2e-6, 14e-6), decrease_size: float = 15e-6,
+                well_ids=None) -> pd.DataFrame:
     """The claim statistics of one run, final frame (and first frame for motion).
 
     Parameters
@@ -152,6 +153,9 @@ def run_metrics(x, y, radius, time, box_width: float, periodic_x: bool,
         Centres [m].  radius : array (N,) [m].  time : array (T,) [s].
     aggregate_id : array (T, N), optional
         The engine's cluster labels; without it only the gap rule is evaluated.
+    well_ids : array (N,), optional
+        Labels of the last frame under the well rule
+        (:func:`claysed.analysis.energy.well_labels`): adds the ``energy`` source.
     min_particles : sequence of int
         Smallest aggregate sizes to evaluate.
     top_fraction : float
@@ -191,6 +195,8 @@ def run_metrics(x, y, radius, time, box_width: float, periodic_x: bool,
     sources = {"gap": None}
     if aggregate_id is not None:
         sources["engine"] = np.atleast_2d(np.asarray(aggregate_id))[-1]
+    if well_ids is not None:
+        sources["energy"] = np.asarray(well_ids)
     rows = []
     for source, ids in sources.items():
         smallest = min(int(m) for m in min_particles)
@@ -205,8 +211,11 @@ def run_metrics(x, y, radius, time, box_width: float, periodic_x: bool,
     return pd.DataFrame(rows)
 
 
-def dataset_metrics(ds, run: str, **options) -> pd.DataFrame:
-    """:func:`run_metrics` of a trajectory Dataset (:func:`claysed.analysis.read_trajectory`)."""
+def dataset_metrics(ds, run: str, well_depth_kT: float | None = None, **options) -> pd.DataFrame:
+    """:func:`run_metrics` of a trajectory Dataset (:func:`claysed.analysis.read_trajectory`).
+
+    With ``well_depth_kT``, the well rule (``energy`` source) is evaluated too, with the
+    run's own force laws (its ``physics.*`` attributes)."""
     attrs = ds.attrs
 
     def attr(name, default=np.nan):
@@ -218,6 +227,14 @@ def dataset_metrics(ds, run: str, **options) -> pd.DataFrame:
             "seed": int(attr("seed", -1))}
     time = ds["time"].to_numpy() if "time" in ds.coords else np.arange(ds.sizes["time"], dtype=float)
     ids = ds["aggregate_id"].to_numpy() if "aggregate_id" in ds else None
+    if well_depth_kT is not None:
+        from claysed.analysis.energy import PairPhysics, well_labels
+        from claysed.analysis.io import particle_potentials
+
+        options["well_ids"] = well_labels(
+            ds["x"].to_numpy()[-1], ds["y"].to_numpy()[-1], ds["radius"].to_numpy(),
+            particle_potentials(ds), float(attr("box_width")), bool(int(attr("periodic_x"))),
+            PairPhysics.from_attrs(attrs), well_depth_kT)
     return run_metrics(
         ds["x"].to_numpy(), ds["y"].to_numpy(), ds["radius"].to_numpy(), time,
         float(attr("box_width")), bool(int(attr("periodic_x"))),
@@ -664,7 +681,7 @@ def discussion_context(presets: list[dict]) -> dict:
         conditions = []
         for (ionic, pot), g in metrics.groupby(["ionic_strength", "surface_potential"]):
             entry = {"condition": _condition_text((ionic, pot))}
-            for source in ("gap", "engine"):
+            for source in AGGREGATE_SOURCES:
                 for m in (smallest, largest):
                     sub = g[(g["aggregate_source"] == source) & (g["min_particles"] == m)]
                     if sub.empty:
@@ -712,6 +729,7 @@ def discussion_context(presets: list[dict]) -> dict:
             "gap_conditions": gap_conditions,
             "num_conditions": int(metrics.groupby(["ionic_strength", "surface_potential"]).ngroups),
             "gap_fraction": fraction_range("gap"), "engine_fraction": fraction_range("engine"),
+            "energy_fraction": fraction_range("energy"),
             "density_gap_small": density_range("gap", smallest),
             "density_gap_large": density_range("gap", largest),
             "density_engine_small": density_range("engine", smallest),
@@ -738,6 +756,7 @@ def discussion_context(presets: list[dict]) -> dict:
                     "any_gap_aggregates": bool((metrics[metrics["aggregate_source"] == "gap"]
                                                 ["num_aggregates"] > 0).any()),
                     "engine_available": bool((metrics["aggregate_source"] == "engine").any()),
+                    "energy_available": bool((metrics["aggregate_source"] == "energy").any()),
                     "barrier_free": [c["condition"] for c in conditions if "none" in c["barriers"]],
                     "min_barrier_ratio": _fmt(float(barriers.loc[barriers["barrier_height"] > 0,
                                                                  "barrier_to_weight"].min())
@@ -745,11 +764,18 @@ def discussion_context(presets: list[dict]) -> dict:
                     "tolerances": info["tolerances"]})
     survive = []
     for claim in claims_order:
-        entry = {"claim": claim, "presets": []}
+        entry = {"claim": claim, "presets": [], "reproduced_by": [], "partly_by": []}
         for p in out:
-            cells = [f"{r['variant']}: {r['verdict']}" for r in p["rows"]
-                     if r["claim"] == claim and r["overall"]]
+            overall = [r for r in p["rows"] if r["claim"] == claim and r["overall"]]
+            cells = [f"{r['variant']}: {r['verdict']}" for r in overall]
             entry["presets"].append({"name": p["name"], "text": "; ".join(cells) or "—"})
+            for r in overall:
+                if r["verdict"] == "reproduced":
+                    entry["reproduced_by"].append(f"{p['name']} ({r['variant']})")
+                elif r["verdict"] == "partly":
+                    entry["partly_by"].append(f"{p['name']} ({r['variant']})")
+        entry["reproduced_text"] = "; ".join(entry["reproduced_by"]) or "no model"
+        entry["partly_text"] = "; ".join(entry["partly_by"]) or "—"
         survive.append(entry)
     return {"presets": out, "survive": survive, "verdicts": VERDICTS}
 
