@@ -173,3 +173,24 @@ def test_energy_source_in_the_tables_reads_the_run_physics():
         aggregate_table(x, y, np.full(3, R), [0.0], 12e-6, True, 2650.0, 997.0,
                         aggregate_source="energy", pair_physics=p, surface_potential=0.05,
                         well_depth_kT=-1.0)
+
+
+def test_one_pass_unwrap_equals_the_per_aggregate_walk():
+    # the well rule's tables unwrap every aggregate in one walk along its bonds; the
+    # result must be the per-aggregate walk's (sizes, centroids, spans), seam included
+    rng = np.random.default_rng(7)
+    x, y, r = random_system(rng, n=60, width=6e-6)
+    p = physics(ionic=1.0)
+    labels = well_labels(x, y, r, 0.05, 6e-6, True, p, 10.0)
+    assert (np.bincount(labels) >= 3).any()
+    from claysed.analysis.aggregates import frame_aggregates
+    from claysed.analysis.energy import well_bonds
+    ids, bonds = well_bonds(x, y, r, 0.05, 6e-6, True, p, 10.0)
+    fast, _ = frame_aggregates(x, y, r, 6e-6, True, 2650.0, 997.0, aggregate_ids=ids, bonds=bonds)
+    slow, _ = frame_aggregates(x, y, r, 6e-6, True, 2650.0, 997.0, aggregate_ids=ids)
+    assert len(fast) == len(slow) > 0
+    assert fast["spans_box"].tolist() == slow["spans_box"].tolist()
+    ok = ~fast["spans_box"].to_numpy()
+    for column in ("aggregate_size", "centroid_x", "centroid_y", "aggregate_density"):
+        np.testing.assert_allclose(fast[column].to_numpy()[ok], slow[column].to_numpy()[ok],
+                                   rtol=1e-12, err_msg=column)

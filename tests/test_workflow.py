@@ -79,7 +79,9 @@ def write_config(path: Path, base: Path, **changes) -> Path:
 FORCE_JOBS = {"force_figure4_table": 1, "force_study_tables": 1, "force_born_check": 1,
               "figure4_paper": 1, "figure4_study": 1}
 STUDY_SINGLETONS = {"combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
-                    "max_density_figure": 1, "reproduction": 1, "all": 1}
+                    "max_density_figure": 1, "reproduction": 1, "all": 1,
+                    "combine_contacts": 1, "combine_source": 1, "density_figure_source": 3,
+                    "sensitivity_table": 1, "sensitivity_figure": 1}
 
 
 @pytest.fixture(scope="module")
@@ -94,8 +96,38 @@ def fresh(tmp_path_factory) -> Path:
 def test_default_dry_run_job_counts(fresh):
     # paper mode: 4 ionic strengths at 50 mV + 5 potentials at 1 M, sharing (1 M, 50 mV):
     # 8 grid points x 3 seeds
-    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, **STUDY_SINGLETONS,
+    # plus per run its contacts and its well-rule tables, a time-series figure per grid
+    # point, and the sensitivity sweep: 2 area fractions x 3 seeds at (1 M, 50 mV)
+    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, "contacts": 24,
+                                   "analyse_source": 24, "timeseries_figure": 8,
+                                   "simulate_sensitivity": 6, **STUDY_SINGLETONS,
                                    **FORCE_JOBS}
+
+
+def test_sensitivity_paths_and_refusals(fresh, tmp_path):
+    cfg = tmp_path / "sens.yaml"
+    cfg.write_text("sweeps:\n  sensitivity:\n    parameters:\n"
+                   "      - {name: domain.area_fraction, values: [5e-2, 0.20]}\n"
+                   "      - {name: physics.hamaker_constant, values: [2.2e-20]}\n")
+    out = snakemake(fresh, "-n", "--configfile", str(cfg))
+    runs = set(re.findall(r"results/sensitivity/[^\s,]+/trajectory\.nc", out))
+    point = "ionic_strength=1/surface_potential=0.05"
+    assert runs == {f"results/sensitivity/{n}={v}/{point}/seed={s}/trajectory.nc"
+                    for n, v in (("domain.area_fraction", "0.05"), ("domain.area_fraction", "0.2"),
+                                 ("physics.hamaker_constant", "2.2e-20")) for s in (1, 2, 3)}
+    assert planned_jobs(fresh, "--configfile", str(cfg))["simulate_sensitivity"] == 9
+    off = tmp_path / "off.yaml"
+    off.write_text("sweeps: {sensitivity: {parameters: []}}\n")
+    jobs = planned_jobs(fresh, "--configfile", str(off))
+    assert not {"simulate_sensitivity", "sensitivity_table", "sensitivity_figure"} & set(jobs)
+    for text, message in (
+            ("[{name: physics.ionic_strength, values: [0.1]}]", "swept by sweeps"),
+            ("[{name: domain.no_such_key, values: [1.0]}]", "no key 'no_such_key'"),
+            ("[{name: domain.area_fraction, values: [2.0]}]", "area_fraction")):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(f"sweeps: {{sensitivity: {{parameters: {text}}}}}\n")
+        out = snakemake(fresh, "-n", "--configfile", str(bad), check=False)
+        assert message in out and "config:" in out, out[-2000:]
 
 
 def test_cross_mode_dry_run_job_counts(fresh, tmp_path):
@@ -203,9 +235,25 @@ def test_tiny_study_outputs(tiny):
     for name in ("summary", "aggregates_final"):
         assert "ionic_strength" in pd.read_csv(tables / f"{name}.csv").columns
     for name in ("figure4_paper", "figure4_study_curves", "figure5", "figure6", "figure7",
-                 "max_density"):
+                 "max_density", "energy/figure6", "energy/figure7", "energy/max_density",
+                 "sensitivity", "timeseries/ionic_strength=1/surface_potential=0.05",
+                 "timeseries/ionic_strength=0.001/surface_potential=0.05"):
         png = tiny / f"results/figures/{name}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+    # the well rule's tables name their definition; contacts of every frame of every run
+    energy = pd.read_csv(tables / "energy/timeseries.csv")
+    assert set(energy["aggregate_definition"]) == {"well rule: U < −10 kT"}
+    assert set(timeseries["aggregate_definition"]) == {"gap rule: gap < 10 Å"}
+    contacts = pd.read_csv(tables / "contacts.csv")
+    assert len(contacts) == 2 * 4
+    assert {"primary_contacts", "secondary_contacts", "fraction_aggregated_energy",
+            "fraction_aggregated_engine", "mean_height"} <= set(contacts.columns)
+    # the sensitivity table: the study's area fraction (from the grid run) and 0.2
+    sens = pd.read_csv(tables / "sensitivity.csv")
+    assert sorted(set(sens["value"])) == [0.1, 0.2]
+    assert set(sens["aggregate_source"]) == {"gap", "energy", "engine"}
+    assert (tiny / "results/sensitivity/domain.area_fraction=0.2/ionic_strength=1/"
+            "surface_potential=0.05/seed=1/trajectory.nc").is_file()
 
 
 @pytest.mark.slow
@@ -213,8 +261,28 @@ def test_tiny_study_report(tiny):
     html = (tiny / "results/report.html").read_text(errors="replace")
     for name in ("figure5.png", "figure6.png", "figure7.png", "max_density.png",
                  "figure4_paper.png", "comparison.csv", "summary.csv", "max_density.csv",
-                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv"):
+                 "timeseries.csv", "aggregates_final.csv", "critical_potentials.csv",
+                 "contacts.csv", "sensitivity.png", "sensitivity.csv"):
         assert name in html, name
+
+
+@pytest.mark.slow
+def test_presets_figure_takes_whatever_has_been_run(tiny, tmp_path):
+    # only the study has been run here: one row per definition (gap rule, well rule)
+    snakemake(tiny, "--cores", "1", "--configfile", TINY,
+              "results/reproduction/presets_figures.png")
+    png = tiny / "results/reproduction/presets_figures.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    log = (tiny / "results/logs/presets_figure.log").read_text()
+    assert "study, study" in log
+    # a preset's tables, once they exist, join the figure without any change to the rules
+    other = tiny / "results/presets/brownian/tables"
+    other.mkdir(parents=True)
+    for name in ("aggregates.csv", "timeseries.csv"):
+        shutil.copy(tiny / "results/tables" / name, other / name)
+    out = snakemake(tiny, "-n", "--configfile", TINY, "results/reproduction/presets_figures.png")
+    assert "results/presets/brownian/tables/aggregates.csv" in out
+    shutil.rmtree(tiny / "results/presets")
 
 
 @pytest.mark.slow
@@ -222,21 +290,23 @@ def test_tiny_study_is_complete(tiny):
     assert planned_jobs(tiny, "--configfile", TINY) == {}
 
 
-FIGURE_JOBS = {"figure4_paper", "figure4_study", "figure5", "figure6", "figure7",
-               "max_density_figure"}
+FIGURE_JOBS = {"figure4_paper": 1, "figure4_study": 1, "figure5": 1, "figure6": 1,
+               "figure7": 1, "max_density_figure": 1,
+               # the well rule's Figures 6, 7, max density; a time series per grid point
+               "density_figure_source": 3, "timeseries_figure": 2, "sensitivity_figure": 1}
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("change, reruns", [
     ({"figures.dpi": 90}, FIGURE_JOBS),  # every PNG, the Figure 4 ones included
-    ({"figures.figure5.times": [0.0, 0.3]}, {"figure5"}),
-    ({"figures.experimental_overlay": False}, {"figure6", "figure7", "max_density_figure"}),
+    ({"figures.figure5.times": [0.0, 0.3]}, {"figure5": 1}),
+    ({"figures.experimental_overlay": False},
+     {"figure6": 1, "figure7": 1, "max_density_figure": 1, "density_figure_source": 3}),
 ])
 def test_plot_parameter_reruns_only_figures(tiny, change, reruns):
     cfg = write_config(tiny / "config/changed.yaml", tiny / TINY, **change)
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
-    assert set(jobs) == reruns | {"all"}, change
-    assert all(n == 1 for n in jobs.values())
+    assert jobs == {**reruns, "all": 1}, change
 
 
 @pytest.mark.slow
@@ -266,7 +336,10 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
     out = snakemake(tiny, "-n", "--configfile", str(cfg))
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
         "simulate": 1, "analyse": 1, "combine": 1, "figure6": 1, "figure7": 1,
-        "max_density_figure": 1, "reproduction": 1, "all": 1}
+        "max_density_figure": 1, "reproduction": 1, "all": 1,
+        # its contacts and well-rule tables, and what pools them (3 time series now)
+        "contacts": 1, "analyse_source": 1, "combine_contacts": 1, "combine_source": 1,
+        "density_figure_source": 3, "timeseries_figure": 3}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
 

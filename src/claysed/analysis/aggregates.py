@@ -30,6 +30,8 @@ import numpy as np
 import pandas as pd
 
 from claysed.analysis.clusters import (
+    bonded_pairs,
+    components,
     DEFAULT_AGGREGATE_SOURCE,
     DEFAULT_GAP_THRESHOLD,
     check_aggregate_source,
@@ -38,8 +40,9 @@ from claysed.analysis.clusters import (
     find_aggregates,
     labels_from_ids,
     unwrap_aggregate,
+    unwrap_components,
 )
-from claysed.analysis.energy import DEFAULT_WELL_DEPTH_KT, check_well_depth, well_labels
+from claysed.analysis.energy import DEFAULT_WELL_DEPTH_KT, check_well_depth, well_bonds
 from claysed.analysis.geometry import enclosing_circle
 from claysed.errors import ConfigError
 
@@ -90,7 +93,7 @@ def frame_aggregates(x, y, radius, box_width: float, periodic_x: bool,
                      gap_threshold: float = DEFAULT_GAP_THRESHOLD,
                      min_particles: int = DEFAULT_MIN_PARTICLES,
                      density_definition: str = DEFAULT_DENSITY_DEFINITION,
-                     labels=None, aggregate_ids=None):
+                     labels=None, aggregate_ids=None, bonds=None):
     """Properties of every aggregate of one frame.
 
     Parameters
@@ -111,6 +114,10 @@ def frame_aggregates(x, y, radius, box_width: float, periodic_x: bool,
         Each such aggregate is unwrapped along the gaps that connect its members
         (:func:`claysed.analysis.clusters.connecting_gap`), which may exceed
         ``gap_threshold``.
+    bonds : array (M, 2) of int, optional
+        With ``aggregate_ids``: pairs that connect each aggregate's members (the well
+        rule's bound pairs); the aggregates are then unwrapped along them in one pass
+        (:func:`claysed.analysis.clusters.unwrap_components`) instead.
 
     Returns
     -------
@@ -135,14 +142,21 @@ def frame_aggregates(x, y, radius, box_width: float, periodic_x: bool,
         labels = find_aggregates(x, y, radius, box_width, periodic_x, gap_threshold)
     mass = solid_density * (4.0 / 3.0) * np.pi * radius**3
     counts = np.bincount(labels)
+    if bonds is not None:
+        if not from_ids:
+            raise ConfigError("bonds go with aggregate_ids")
+        xu_all, spans_all = unwrap_components(x, labels, bonds, box_width, periodic_x)
     rows = []
     for lab in np.flatnonzero(counts >= min_particles):
         members = np.flatnonzero(labels == lab)
-        walk_gap = gap_threshold
-        if from_ids:  # members may be held together beyond gap_threshold
-            walk_gap = max(gap_threshold, connecting_gap(x, y, radius, members, box_width,
-                                                          periodic_x) * (1 + 1e-9) + 1e-15)
-        xu, spans = unwrap_aggregate(x, y, radius, members, box_width, periodic_x, walk_gap)
+        if bonds is not None:
+            xu, spans = xu_all[members], bool(spans_all[lab])
+        else:
+            walk_gap = gap_threshold
+            if from_ids:  # members may be held together beyond gap_threshold
+                walk_gap = max(gap_threshold, connecting_gap(x, y, radius, members, box_width,
+                                                              periodic_x) * (1 + 1e-9) + 1e-15)
+            xu, spans = unwrap_aggregate(x, y, radius, members, box_width, periodic_x, walk_gap)
         ym, rm, mm = y[members], radius[members], mass[members]
         cx, cy, R = enclosing_circle(xu, ym, rm)
         phi = solid_fractions(xu, ym, rm, R)
@@ -251,15 +265,18 @@ def aggregate_table(x, y, radius, time, box_width: float, periodic_x: bool,
     frames, series = [], []
     prev_labels = None
     for k in range(time.size):
-        ids = None
+        ids = bonds = None
         if aggregate_source == "engine":
             ids = aggregate_id[k]
         elif aggregate_source == "energy":
-            ids = well_labels(x[k], y[k], radius, surface_potential, box_width, periodic_x,
-                              pair_physics, well_depth_kT)
+            ids, bonds = well_bonds(x[k], y[k], radius, surface_potential, box_width,
+                                    periodic_x, pair_physics, well_depth_kT)
+        else:  # the gap rule, unwrapped in one pass along its own bonds
+            bonds = bonded_pairs(x[k], y[k], radius, box_width, periodic_x, gap_threshold)
+            ids = components(radius.size, bonds)
         table, labels = frame_aggregates(
             x[k], y[k], radius, box_width, periodic_x, solid_density, water_density,
-            gap_threshold, min_particles, density_definition, aggregate_ids=ids,
+            gap_threshold, min_particles, density_definition, aggregate_ids=ids, bonds=bonds,
         )
         velocity = np.full(len(table), np.nan)
         parent = np.full(len(table), -1, dtype=np.int64)

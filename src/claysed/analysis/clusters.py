@@ -209,6 +209,47 @@ def unwrap_aggregate(x, y, radius, members, box_width: float, periodic_x: bool,
     return xu, spans
 
 
+def unwrap_components(x, labels, bonds, box_width: float, periodic_x: bool):
+    """Unwrapped x of every particle and which components span the box, in one pass.
+
+    ``bonds`` (M, 2) must connect the members of each component of ``labels``.  One
+    breadth-first walk from a virtual node joined to the lowest member of each component
+    places each particle at its parent plus the minimum-image separation (the lowest member
+    keeps its x), as :func:`unwrap_aggregate` does one aggregate at a time; a component
+    spans the box when one of its bonds then disagrees with the minimum image.
+
+    Returns
+    -------
+    xu : array (N,)
+    spans : array (K,) of bool, per label
+    """
+    x = np.asarray(x, float)
+    labels = np.asarray(labels, np.int64)
+    bonds = np.asarray(bonds, np.int64).reshape(-1, 2)
+    n = x.size
+    num = int(labels.max()) + 1 if n else 0
+    spans = np.zeros(num, bool)
+    if not periodic_x or n == 0:
+        return x.copy(), spans
+    _, first = np.unique(labels, return_index=True)
+    rows = np.concatenate([bonds[:, 0], np.full(first.size, n)])
+    cols = np.concatenate([bonds[:, 1], first])
+    graph = coo_matrix((np.ones(rows.size), (rows, cols)), shape=(n + 1, n + 1))
+    order, pred = breadth_first_order(graph, n, directed=False, return_predecessors=True)
+    if order.size != n + 1:
+        raise ConfigError("unwrap_components: the bonds do not connect every component")
+    xu = x.copy()
+    for k in order[1:]:
+        parent = pred[k]
+        if parent != n:
+            xu[k] = xu[parent] + minimum_image(x[k] - x[parent], box_width, True)
+    if len(bonds):
+        i, j = bonds[:, 0], bonds[:, 1]
+        bad = np.abs((xu[j] - xu[i]) - minimum_image(x[j] - x[i], box_width, True)) > 0.25 * box_width
+        spans[np.unique(labels[i[bad]])] = True
+    return xu, spans
+
+
 def labels_from_ids(ids) -> np.ndarray:
     """Canonical labels 0..K-1 (numbered by each group's lowest particle index, as
     :func:`find_aggregates` numbers them) from any per-particle group ids, e.g. a

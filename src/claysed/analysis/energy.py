@@ -176,6 +176,16 @@ def check_well_depth(well_depth_kT: float) -> float:
     return float(well_depth_kT)
 
 
+def well_bonds(x, y, radius, potential, box_width: float, periodic_x: bool,
+               physics: PairPhysics, well_depth_kT: float = DEFAULT_WELL_DEPTH_KT):
+    """``(labels, bonds)`` under the well rule: the bound pairs (U < −n kT, (M, 2)) and the
+    labels of their connected components (see :func:`well_labels`)."""
+    n = check_well_depth(well_depth_kT)
+    pairs, _, energy = pair_energies(x, y, radius, potential, box_width, periodic_x, physics)
+    bonds = pairs[energy < -n]
+    return components(np.asarray(radius).size, bonds), bonds
+
+
 def well_labels(x, y, radius, potential, box_width: float, periodic_x: bool,
                 physics: PairPhysics, well_depth_kT: float = DEFAULT_WELL_DEPTH_KT):
     """Aggregate labels under the well rule: components of the pairs with U < −n kT.
@@ -183,6 +193,4 @@ def well_labels(x, y, radius, potential, box_width: float, periodic_x: bool,
     Labels 0..K-1 numbered by each component's lowest particle index (singletons
     included), as :func:`claysed.analysis.clusters.find_aggregates` numbers them.
     """
-    n = check_well_depth(well_depth_kT)
-    pairs, _, energy = pair_energies(x, y, radius, potential, box_width, periodic_x, physics)
-    return components(np.asarray(radius).size, pairs[energy < -n])
+    return well_bonds(x, y, radius, potential, box_width, periodic_x, physics, well_depth_kT)[0]
