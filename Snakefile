@@ -12,6 +12,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/study_common.smk"
 include: "workflow/rules/forces.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"

@@ -4,26 +4,6 @@
 # tables and Figures 6, 7 and max density of each of analysis.extra_sources.
 # Extra outputs of `all`: DEFINITION_OUTPUTS.
 
-EXTRA_SOURCES = [
-    s for s in ANALYSIS["extra_sources"] if s != ANALYSIS["aggregate_source"]
-]
-DENSITY_FIGURES = ["figure6", "figure7", "max_density"]
-DEFINITION_OUTPUTS = [
-    f"{RESULTS}/tables/contacts.csv",
-    *(f"{RESULTS}/figures/timeseries/{point}.png" for point in POINTS),
-    *(
-        f"{RESULTS}/figures/{source}/{figure}.png"
-        for source in EXTRA_SOURCES
-        for figure in DENSITY_FIGURES
-    ),
-]
-# the conditions each density figure shows (as in figures.smk)
-DENSITY_FIGURE_CONDITIONS = {
-    "figure6": sweep_conditions("ionic_strength"),
-    "figure7": sweep_conditions("surface_potential"),
-    "max_density": [list(pair) for pair in _grid(SWEEPS)],
-}
-
 
 wildcard_constraints:
     source="gap|engine|energy",

@@ -4,32 +4,6 @@
 # snakemake --cores 2 results/reproduction/presets_figures.png
 
 
-def _preset_table_sets():
-    """[(name, aggregates.csv, timeseries.csv)] of every pooled table set made so far
-    (the study's and each preset's; each definition's), plus this run's own."""
-    folders = {"study": Path("results/tables")}
-    folders.update(
-        {
-            p.parent.parent.name: p.parent
-            for p in Path("results/presets").glob("*/tables")
-        }
-    )
-    if PRESET is not None:
-        folders[PRESET] = Path(f"{RESULTS}/tables")
-    sets = []
-    for name, folder in sorted(folders.items()):
-        if (folder / "aggregates.csv").exists() or folder == Path(f"{RESULTS}/tables"):
-            sets.append(
-                (name, str(folder / "aggregates.csv"), str(folder / "timeseries.csv"))
-            )
-        for source in sorted(folder.glob("*/aggregates.csv")):
-            sets.append((name, str(source), str(source.with_name("timeseries.csv"))))
-    return sets
-
-
-PRESET_TABLE_SETS = _preset_table_sets()
-
-
 localrules:
     presets_figure,
 

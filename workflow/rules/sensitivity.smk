@@ -4,69 +4,6 @@
 # `simulation`).  Runs: <RESULTS>/sensitivity/<name>=<value>/<point>/seed=<s>/ (values
 # written canonically).  Extra outputs of `all`: SENSITIVITY_OUTPUTS.
 
-SENSITIVITY = SWEEPS["sensitivity"]
-SENSITIVITY_POINT = POINT.format(
-    ionic_strength=canonical(SENSITIVITY["ionic_strength"]),
-    surface_potential=canonical(SENSITIVITY["surface_potential"]),
-)
-if SENSITIVITY["parameters"] and SENSITIVITY_POINT not in POINT_VALUES:
-    refuse(
-        f"sweeps.sensitivity: {SENSITIVITY_POINT} is not a grid point of sweeps; "
-        f"grid points: {', '.join(POINTS)}"
-    )
-
-
-def _sensitivity_runs():
-    """{(name, canonical value, seed): run config}, the baseline {name: value} and the
-    rows [name, value, seed, trajectory path] the sensitivity table reads."""
-    configs, baseline, rows, seen = {}, {}, [], set()
-    for sweep in SENSITIVITY["parameters"]:
-        name = sweep["name"]
-        section, key = name.split(".", 1)
-        where = f"sweeps.sensitivity.parameters ({name})"
-        if name in ("physics.ionic_strength", "physics.surface_potential"):
-            refuse(f"{where}: {name} is swept by sweeps.{key} already")
-        if key not in SIMULATION[section]:
-            refuse(f"{where}: simulation.{section} has no key {key!r}")
-        if name in seen:
-            refuse(f"{where}: the parameter is listed twice")
-        seen.add(name)
-        default = SIMULATION[section][key]
-        values = [canonical(v) for v in sweep["values"]]
-        if len(set(values)) != len(values):
-            refuse(f"{where}: values {sweep['values']!r} list a value twice")
-        if default is not None and not isinstance(default, (bool, str)):
-            baseline[name] = float(default)
-            if canonical(default) not in values:  # the grid point's own runs
-                for seed in SEEDS:
-                    run = (
-                        f"{RESULTS}/runs/{SENSITIVITY_POINT}/seed={seed}/trajectory.nc"
-                    )
-                    rows.append([name, float(default), seed, run])
-        for value, given in zip(values, sweep["values"]):
-            for seed in SEEDS:
-                raw = json.loads(json.dumps(SIMULATION))
-                raw[section][key] = given
-                raw["physics"].update(POINT_VALUES[SENSITIVITY_POINT])
-                raw["seed"] = seed
-                try:
-                    run_config = _sorted_plain(load_config(raw).to_dict())
-                except ConfigError as error:
-                    refuse(f"{where} = {given!r}: {error}")
-                configs[(name, value, seed)] = run_config
-                run = (
-                    f"{RESULTS}/sensitivity/{name}={value}/{SENSITIVITY_POINT}"
-                    f"/seed={seed}/trajectory.nc"
-                )
-                rows.append([name, float(given), seed, run])
-    return configs, baseline, rows
-
-
-SENSITIVITY_CONFIGS, SENSITIVITY_BASELINE, SENSITIVITY_ROWS = _sensitivity_runs()
-SENSITIVITY_OUTPUTS = (
-    [f"{RESULTS}/figures/sensitivity.png"] if SENSITIVITY["parameters"] else []
-)
-
 
 wildcard_constraints:
     parameter=r"(physics|particles|domain|numerics)\.[a-z_]+",
