@@ -17,6 +17,7 @@ from claysed import quantities
 from claysed.analysis.clusters import AGGREGATE_SOURCES
 from claysed.figures import style
 from claysed.figures.fig6 import condition_text
+from claysed.figures.timeseries import LINESTYLES
 
 _PANELS = (("fraction_aggregated", "share of particles in aggregates", 1.0),
            ("max_aggregate_density", "maximum " + quantities.label("aggregate_density"),
@@ -54,7 +55,7 @@ def sensitivity_figure(summary: pd.DataFrame, baseline: dict | None = None):
                     continue
                 v, m = have["value"].to_numpy(float), have["mean"].to_numpy(float) * scale
                 sd = have["std"].fillna(0.0).to_numpy(float) * scale
-                ax.plot(v, m, color=colours[source], marker="o", ms=4,
+                ax.plot(v, m, color=colours[source], marker="o", ms=4, ls=LINESTYLES[source],
                         label=f"{definition} (mean of {int(have['count'].max())} seeds)")
                 ax.fill_between(v, m - sd, m + sd, color=colours[source], alpha=0.2, lw=0)
                 ax.scatter(g["value"], g[column] * scale, color=colours[source], s=8, zorder=3)

@@ -24,13 +24,18 @@ from claysed.figures import style
 from claysed.figures.fig6 import condition_text
 
 
-def replicate_band(ax, table: pd.DataFrame, column: str, colour, label: str, scale=1.0):
+#: line style per definition: curves that coincide (every pair in primary contact) stay visible
+LINESTYLES = {"gap": "-", "engine": "--", "energy": ":"}
+
+
+def replicate_band(ax, table: pd.DataFrame, column: str, colour, label: str, scale=1.0,
+                   ls="-"):
     """Mean over runs against time, ± 1 s.d. band, min/max as thin lines."""
     wide = table.pivot_table(index="time", columns="run", values=column, aggfunc="first")
     t = wide.index.to_numpy(float)
     values = wide.to_numpy(float) * scale
     mean = np.nanmean(values, axis=1)
-    ax.plot(t, mean, color=colour, lw=1.5, label=f"{label} (mean of {wide.shape[1]})")
+    ax.plot(t, mean, color=colour, lw=1.5, ls=ls, label=f"{label} (mean of {wide.shape[1]})")
     if wide.shape[1] > 1:
         sd = np.nanstd(values, axis=1, ddof=1)
         ax.fill_between(t, mean - sd, mean + sd, color=colour, alpha=0.25, lw=0)
@@ -52,8 +57,10 @@ def timeseries_figure(contacts: pd.DataFrame, title: str | None = None):
     colours = dict(zip(AGGREGATE_SOURCES, style.QUALITATIVE))
     for source in sources:
         label = describe_source(source, gap, depth)
-        replicate_band(axes[0, 0], contacts, f"fraction_aggregated_{source}", colours[source], label)
-        replicate_band(axes[0, 1], contacts, f"num_aggregates_{source}", colours[source], label)
+        replicate_band(axes[0, 0], contacts, f"fraction_aggregated_{source}", colours[source],
+                       label, ls=LINESTYLES[source])
+        replicate_band(axes[0, 1], contacts, f"num_aggregates_{source}", colours[source], label,
+                       ls=LINESTYLES[source])
     axes[0, 0].set_ylabel("share of particles in aggregates")
     axes[0, 1].set_ylabel("number of aggregates")
     replicate_band(axes[1, 0], contacts, "primary_contacts", style.QUALITATIVE[3],
@@ -63,7 +70,7 @@ def timeseries_figure(contacts: pd.DataFrame, title: str | None = None):
     axes[1, 0].set_ylabel("pair contacts")
     replicate_band(axes[1, 1], contacts, "mean_height", "0.2", "all particles",
                    quantities.display_factor("y"))
-    axes[1, 1].set_ylabel(style.label_lines("mean " + quantities.label("y")))
+    axes[1, 1].set_ylabel(style.wrap("mean " + quantities.label("y"), 2.2))
     for ax in axes.ravel():
         ax.legend(fontsize="x-small", frameon=False, loc="best")
     for ax in axes[1]:
