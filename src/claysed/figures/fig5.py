@@ -17,7 +17,8 @@ import numpy as np
 from matplotlib.collections import EllipseCollection
 
 from claysed import quantities
-from claysed.analysis.clusters import DEFAULT_GAP_THRESHOLD, bonded_pairs, find_aggregates
+from claysed.analysis.clusters import (DEFAULT_GAP_THRESHOLD, bonded_pairs, describe_source,
+                                       find_aggregates)
 from claysed.figures import style
 
 FREE_COLOUR = (0.78, 0.78, 0.78)
@@ -133,7 +134,8 @@ def figure5(trajectories, times, gap_threshold: float = DEFAULT_GAP_THRESHOLD,
             found = {0: "no aggregates", 1: "1 aggregate"}.get(count, f"{count} aggregates")
             ax.set_title(f"I = {ionic:g} {quantities.QUANTITIES['ionic_strength'][2]}, "
                          f"t = {tvals[k]:.3g} s\n{found}", fontsize="small")
-    fig.supxlabel(quantities.label("x"), fontsize="small")
+    fig.supxlabel(f"{quantities.label('x')}\ncoloured: aggregates by the "
+                  f"{describe_source('gap', gap_threshold)}", fontsize="small")
     fig.supylabel(quantities.label("y"), fontsize="small")
     if not same_start:
         fig.suptitle("note: the trajectories do not share one initial configuration",

@@ -33,7 +33,8 @@ def max_density_table(aggregates: pd.DataFrame, timeseries: pd.DataFrame | None 
     data = valid_aggregates(final_frame(aggregates, timeseries))
     keys = ["run", *CONDITIONS]
     runs = (timeseries if timeseries is not None and len(timeseries) else aggregates)
-    runs = runs[[k for k in keys if k in runs]].drop_duplicates()
+    # the definition travels with the table (gap rule, well rule or engine clusters)
+    runs = runs[[k for k in (*keys, "aggregate_definition") if k in runs]].drop_duplicates()
     if data.empty:
         return runs.assign(max_aggregate_density=np.nan)
     mx = data.groupby(keys, dropna=False)["aggregate_density"].max().rename("max_aggregate_density")
