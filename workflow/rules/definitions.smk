@@ -26,6 +26,8 @@ rule contacts:
         f"{RUN}/contacts.csv",
     log:
         f"{RESULTS}/logs/contacts/{POINT}/seed={{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/contacts/{POINT}/seed={{seed}}.tsv"
     conda:
         "../envs/claysed.yaml"
     params:
@@ -88,6 +90,8 @@ rule analyse_source:
         sidecar=f"{RUN}/{{source}}/aggregates.json",
     log:
         f"{RESULTS}/logs/analyse/{POINT}/seed={{seed}}.{{source}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/analyse/{POINT}/seed={{seed}}.{{source}}.tsv"
     conda:
         "../envs/claysed.yaml"
     params:
