@@ -58,7 +58,6 @@ def _density_panel(ax, final, by, fixed, values, width):
                     yerr=b["density_std"].fillna(0) * fd, color=palette[value], marker="o",
                     ms=3, capsize=2, lw=1,
                     label=f"{condition_text(by, value)} (n = {len(group)})")
-    ax.set_xscale("log")
     ax.set_xlabel(quantities.label("aggregate_size"))
     head = f"Fig. 6 style, {condition_text(other, fixed)}" if by == "ionic_strength" \
         else f"Fig. 7 style, {condition_text(other, fixed)}"
@@ -83,8 +82,14 @@ def _max_panel(ax, per_run, by, fixed, values, width):
                    label="one seed", **DOT)
         ax.legend(fontsize="xx-small", frameon=False, loc="best")
     empty = [v for v in values if sub.loc[np.isclose(sub[by], v), "max_aggregate_density"].isna().all()]
+    # the whole sweep on the axis, also where only some of it has aggregates
+    lo, hi = min(values) * fx, max(values) * fx
     if by == "ionic_strength":
         ax.set_xscale("log")
+        ax.set_xlim(lo / 2, hi * 2)
+    else:
+        pad = 0.1 * (hi - lo) or 0.1 * abs(hi) or 1.0
+        ax.set_xlim(lo - pad, hi + pad)
     ax.set_xlabel(quantities.label(by))
     head = f"maximum density, {condition_text(other, fixed)}"
     note = no_aggregates_text(by, empty) if empty else None
@@ -101,7 +106,6 @@ def presets_figure(entries: list[dict]):
     width = 3.6
     fig, axes = plt.subplots(len(entries), 4, figsize=(4 * width, 3.4 * len(entries)),
                              squeeze=False, layout="constrained")
-    fd = quantities.display_factor("aggregate_density")
     for row, entry in zip(axes, entries):
         aggregates, timeseries = entry["aggregates"], entry["timeseries"]
         final = valid_aggregates(final_frame(aggregates, timeseries))
@@ -125,6 +129,5 @@ def presets_figure(entries: list[dict]):
             for ax in row:
                 ax.set_ylim(lo, hi)
     style.footnote(fig, "last frame of every run; points: single aggregates; bars: binned mean "
-                        f"± 1 s.d. (8 per decade); density in {quantities.QUANTITIES['aggregate_density'][2]}"
-                        f" (×{fd:g} of SI)")
+                        "± 1 s.d. (8 per decade)")
     return fig
