@@ -12,6 +12,7 @@ def add_parser(subparsers) -> None:
         DENSITY_DEFINITIONS,
     )
     from claysed.analysis.clusters import AGGREGATE_SOURCES, DEFAULT_AGGREGATE_SOURCE, DEFAULT_GAP_THRESHOLD
+    from claysed.analysis.energy import DEFAULT_WELL_DEPTH_KT
 
     parser = subparsers.add_parser(
         "aggregates",
@@ -35,7 +36,12 @@ def add_parser(subparsers) -> None:
                         help="solid fraction used for the aggregate_density column")
     parser.add_argument("--aggregate-source", choices=AGGREGATE_SOURCES, default=DEFAULT_AGGREGATE_SOURCE,
                         help="'gap': the paper's gap rule; 'engine': the engine's rigid clusters "
-                             "(aggregate_id), which include secondary-minimum bonds beyond 10 Angstrom")
+                             "(aggregate_id), which include secondary-minimum bonds beyond 10 Angstrom; "
+                             "'energy': the well rule, pair energy below -WELL_DEPTH_KT kT from the "
+                             "run's own force laws")
+    parser.add_argument("--well-depth-kT", dest="well_depth_kT", type=float,
+                        default=DEFAULT_WELL_DEPTH_KT,
+                        help="depth [kT] of the well rule (--aggregate-source energy)")
     parser.set_defaults(func=run)
 
 
@@ -48,7 +54,8 @@ def run(args) -> int:
     if args.min_particles < 1:
         raise ConfigError(f"--min-particles must be >= 1; got {args.min_particles}")
     aggregates, timeseries = analyse_trajectory(
-        args.trajectory, args.gap_threshold, args.min_particles, args.density_definition, args.aggregate_source
+        args.trajectory, args.gap_threshold, args.min_particles, args.density_definition, args.aggregate_source,
+        args.well_depth_kT,
     )
     paths = write_tables(args.outdir, aggregates, timeseries, {
         "trajectory": str(args.trajectory),
@@ -57,6 +64,7 @@ def run(args) -> int:
         "min_particles": args.min_particles,
         "density_definition": args.density_definition,
         "aggregate_source": args.aggregate_source,
+        "well_depth_kT": args.well_depth_kT,
     })
     n = int(timeseries["num_aggregates"].iloc[-1]) if len(timeseries) else 0
     print(f"{args.trajectory}: {len(timeseries)} frames, {n} aggregates in the last frame; "
