@@ -194,3 +194,27 @@ def test_one_pass_unwrap_equals_the_per_aggregate_walk():
     for column in ("aggregate_size", "centroid_x", "centroid_y", "aggregate_density"):
         np.testing.assert_allclose(fast[column].to_numpy()[ok], slow[column].to_numpy()[ok],
                                    rtol=1e-12, err_msg=column)
+
+
+def test_cli_well_rule(tmp_path, capsys):
+    from claysed.cli import main
+    R = 0.5e-6
+    x = np.array([[2e-6, 2e-6 + 2 * R + 1.5e-9, 8e-6]])
+    ds = make_trajectory(x, np.full((1, 3), 3e-6), np.full(3, R), [0.0], 12e-6, ionic_strength=1.0)
+    ds.attrs.update({"physics.double_layer_model": "hhf", "physics.van_der_waals_model": "hamaker",
+                     "physics.hamaker_constant": 3.1e-20, "physics.born_gap": 6e-10,
+                     "physics.born_stiffness": 100.0, "physics.temperature": 298.15,
+                     "physics.relative_permittivity": 78.36,
+                     "physics.double_layer_prefactor_scale": 1.0, "physics.ionic_strength": 1.0,
+                     "numerics.interaction_cutoff": 1e-6})
+    path = tmp_path / "t.nc"
+    ds.to_netcdf(path)
+    assert main(["aggregates", str(path), "-o", str(tmp_path / "out"), "--aggregate-source",
+                 "energy", "--well-depth-kT", "10"]) == 0
+    import pandas as pd
+    table = pd.read_csv(tmp_path / "out/timeseries.csv")
+    assert table["num_aggregates"].tolist() == [1]
+    assert table["aggregate_definition"].tolist() == ["well rule: U < −10 kT"]
+    assert main(["aggregates", str(path), "-o", str(tmp_path / "out"), "--aggregate-source",
+                 "energy", "--well-depth-kT", "0"]) == 2
+    assert "well_depth_kT" in capsys.readouterr().err
