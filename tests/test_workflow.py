@@ -81,7 +81,7 @@ FORCE_JOBS = {"force_figure4_table": 1, "force_study_tables": 1, "force_born_che
 STUDY_SINGLETONS = {"combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
                     "max_density_figure": 1, "reproduction": 1, "all": 1,
                     "combine_contacts": 1, "combine_source": 1, "density_figure_source": 3,
-                    "sensitivity_table": 1, "sensitivity_figure": 1}
+                    "sensitivity_table": 1, "sensitivity_figure": 1, "timeseries_figures": 1}
 
 
 @pytest.fixture(scope="module")
@@ -96,10 +96,9 @@ def fresh(tmp_path_factory) -> Path:
 def test_default_dry_run_job_counts(fresh):
     # paper mode: 4 ionic strengths at 50 mV + 5 potentials at 1 M, sharing (1 M, 50 mV):
     # 8 grid points x 3 seeds
-    # plus per run its contacts and its well-rule tables, a time-series figure per grid
-    # point, and the sensitivity sweep: 2 area fractions x 3 seeds at (1 M, 50 mV)
-    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, "contacts": 24,
-                                   "analyse_source": 24, "timeseries_figure": 8,
+    # plus per run one job for its contacts and well-rule tables, and the sensitivity
+    # sweep: 2 area fractions x 3 seeds at (1 M, 50 mV)
+    assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, "analyse_definitions": 24,
                                    "simulate_sensitivity": 6, **STUDY_SINGLETONS,
                                    **FORCE_JOBS}
 
@@ -294,7 +293,7 @@ def test_tiny_study_is_complete(tiny):
 FIGURE_JOBS = {"figure4_paper": 1, "figure4_study": 1, "figure5": 1, "figure6": 1,
                "figure7": 1, "max_density_figure": 1,
                # the well rule's Figures 6, 7, max density; a time series per grid point
-               "density_figure_source": 3, "timeseries_figure": 2, "sensitivity_figure": 1}
+               "density_figure_source": 3, "timeseries_figures": 1, "sensitivity_figure": 1}
 
 
 @pytest.mark.slow
@@ -338,9 +337,9 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
     assert planned_jobs(tiny, "--configfile", str(cfg)) == {
         "simulate": 1, "analyse": 1, "combine": 1, "figure6": 1, "figure7": 1,
         "max_density_figure": 1, "reproduction": 1, "all": 1,
-        # its contacts and well-rule tables, and what pools them (3 time series now)
-        "contacts": 1, "analyse_source": 1, "combine_contacts": 1, "combine_source": 1,
-        "density_figure_source": 3, "timeseries_figure": 3}
+        # its contacts and well-rule tables, and what pools them
+        "analyse_definitions": 1, "combine_contacts": 1, "combine_source": 1,
+        "density_figure_source": 3, "timeseries_figures": 1}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
 

@@ -11,32 +11,36 @@ wildcard_constraints:
 
 
 localrules:
-    contacts,
+    analyse_definitions,
     combine_contacts,
-    timeseries_figure,
-    analyse_source,
+    timeseries_figures,
     combine_source,
     density_figure_source,
 
 
-rule contacts:
+rule analyse_definitions:
     input:
         f"{RUN}/trajectory.nc",
     output:
-        f"{RUN}/contacts.csv",
+        contacts=f"{RUN}/contacts.csv",
+        tables=[
+            f"{RUN}/{source}/{name}" for source in EXTRA_SOURCES for name in RUN_TABLES
+        ],
     log:
-        f"{RESULTS}/logs/contacts/{POINT}/seed={{seed}}.log",
+        f"{RESULTS}/logs/analyse_definitions/{POINT}/seed={{seed}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/contacts/{POINT}/seed={{seed}}.tsv"
+        f"{RESULTS}/benchmarks/analyse_definitions/{POINT}/seed={{seed}}.tsv"
     conda:
         "../envs/claysed.yaml"
     params:
         run=lambda wildcards: f"{point_of(wildcards)}/seed={wildcards.seed}",
+        sources=EXTRA_SOURCES,
         gap_threshold=ANALYSIS["gap_threshold"],
-        well_depth_kT=ANALYSIS["well_depth_kT"],
         min_particles=ANALYSIS["min_particles"],
+        density_definition=ANALYSIS["density_definition"],
+        well_depth_kT=ANALYSIS["well_depth_kT"],
     script:
-        "../scripts/contacts.py"
+        "../scripts/analyse_definitions.py"
 
 
 rule combine_contacts:
@@ -56,53 +60,25 @@ rule combine_contacts:
         "../scripts/concat_tables.py"
 
 
-rule timeseries_figure:
+rule timeseries_figures:
     input:
         f"{RESULTS}/tables/contacts.csv",
     output:
-        report(
-            f"{RESULTS}/figures/timeseries/{POINT}.png",
-            caption="../report/timeseries_figure.rst",
-            category="Time series",
-        ),
+        [
+            report(
+                path, caption="../report/timeseries_figure.rst", category="Time series"
+            )
+            for path in TIMESERIES_FIGURES
+        ],
     log:
-        f"{RESULTS}/logs/figures/timeseries/{POINT}.log",
+        f"{RESULTS}/logs/figures/timeseries.log",
     conda:
         "../envs/claysed.yaml"
     params:
-        ionic_strength=lambda wildcards: POINT_VALUES[point_of(wildcards)][
-            "ionic_strength"
-        ],
-        surface_potential=lambda wildcards: POINT_VALUES[point_of(wildcards)][
-            "surface_potential"
-        ],
+        conditions=[[POINT_VALUES[p][c] for c in CONDITIONS] for p in POINTS],
         dpi=FIGURES["dpi"],
     script:
         "../scripts/timeseries_figure.py"
-
-
-rule analyse_source:
-    input:
-        f"{RUN}/trajectory.nc",
-    output:
-        aggregates=f"{RUN}/{{source}}/aggregates.csv",
-        timeseries=f"{RUN}/{{source}}/timeseries.csv",
-        sidecar=f"{RUN}/{{source}}/aggregates.json",
-    log:
-        f"{RESULTS}/logs/analyse/{POINT}/seed={{seed}}.{{source}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/analyse/{POINT}/seed={{seed}}.{{source}}.tsv"
-    conda:
-        "../envs/claysed.yaml"
-    params:
-        run=lambda wildcards: f"{point_of(wildcards)}/seed={wildcards.seed}",
-        gap_threshold=ANALYSIS["gap_threshold"],
-        min_particles=ANALYSIS["min_particles"],
-        density_definition=ANALYSIS["density_definition"],
-        aggregate_source=lambda wildcards: wildcards.source,
-        well_depth_kT=ANALYSIS["well_depth_kT"],
-    script:
-        "../scripts/analyse.py"
 
 
 rule combine_source:

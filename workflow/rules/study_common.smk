@@ -9,9 +9,12 @@ EXTRA_SOURCES = [
     s for s in ANALYSIS["extra_sources"] if s != ANALYSIS["aggregate_source"]
 ]
 DENSITY_FIGURES = ["figure6", "figure7", "max_density"]
+# the per-run tables of each extra definition, as the analyse rule writes them
+RUN_TABLES = ["aggregates.csv", "timeseries.csv", "aggregates.json"]
+TIMESERIES_FIGURES = [f"{RESULTS}/figures/timeseries/{point}.png" for point in POINTS]
 DEFINITION_OUTPUTS = [
     f"{RESULTS}/tables/contacts.csv",
-    *(f"{RESULTS}/figures/timeseries/{point}.png" for point in POINTS),
+    *TIMESERIES_FIGURES,
     *(
         f"{RESULTS}/figures/{source}/{figure}.png"
         for source in EXTRA_SOURCES
