@@ -114,7 +114,7 @@ def _integrated_paper_eq2(gap, r1, r2, hamaker, upper):
     """∫_gap^upper F(s) ds [J] of Eq. 2 as printed, for arrays of pairs (gap < upper).
 
     In t = ln s the integrand s F(s) is smooth; composite 8-point Gauss–Legendre with two
-    panels per e-fold of the range (relative error < 1e-10 against adaptive quadrature).
+    panels per e-fold of the range (tests: within 1e-7 of adaptive quadrature).
     """
     gap = np.maximum(np.asarray(gap, float), 1e-11)  # the kernels' GAP_FLOOR
     r1, r2 = np.broadcast_to(r1, gap.shape), np.broadcast_to(r2, gap.shape)
