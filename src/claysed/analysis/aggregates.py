@@ -30,11 +30,11 @@ import numpy as np
 import pandas as pd
 
 from claysed.analysis.clusters import (
-    bonded_pairs,
-    components,
     DEFAULT_AGGREGATE_SOURCE,
     DEFAULT_GAP_THRESHOLD,
+    bonded_pairs,
     check_aggregate_source,
+    components,
     connecting_gap,
     describe_source,
     find_aggregates,
@@ -115,8 +115,8 @@ def frame_aggregates(x, y, radius, box_width: float, periodic_x: bool,
         (:func:`claysed.analysis.clusters.connecting_gap`), which may exceed
         ``gap_threshold``.
     bonds : array (M, 2) of int, optional
-        With ``aggregate_ids``: pairs that connect each aggregate's members (the well
-        rule's bound pairs); the aggregates are then unwrapped along them in one pass
+        With ``aggregate_ids``: pairs that connect each aggregate's members (the gap rule's
+        or the well rule's bonds); the aggregates are then unwrapped along them in one pass
         (:func:`claysed.analysis.clusters.unwrap_components`) instead.
 
     Returns
