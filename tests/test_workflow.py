@@ -115,6 +115,13 @@ def test_sensitivity_paths_and_refusals(fresh, tmp_path):
                     for n, v in (("domain.area_fraction", "0.05"), ("domain.area_fraction", "0.2"),
                                  ("physics.hamaker_constant", "2.2e-20")) for s in (1, 2, 3)}
     assert planned_jobs(fresh, "--configfile", str(cfg))["simulate_sensitivity"] == 9
+    # a sensitivity point off the grid is not refused: the study's value is run there too
+    moved = tmp_path / "moved.yaml"
+    moved.write_text("sweeps:\n  sensitivity: {ionic_strength: 0.3}\n")
+    out = snakemake(fresh, "-n", "--configfile", str(moved))
+    runs = set(re.findall(r"results/sensitivity/[^\s,]+/trajectory\.nc", out))
+    assert {r.split("/")[2] for r in runs} == {f"domain.area_fraction={v}" for v in ("0.05", "0.2", "0.1")}
+    assert all("ionic_strength=0.3/surface_potential=0.05" in r for r in runs)
     off = tmp_path / "off.yaml"
     off.write_text("sweeps: {sensitivity: {parameters: []}}\n")
     jobs = planned_jobs(fresh, "--configfile", str(off))

@@ -35,11 +35,12 @@ SENSITIVITY_POINT = POINT.format(
     ionic_strength=canonical(SENSITIVITY["ionic_strength"]),
     surface_potential=canonical(SENSITIVITY["surface_potential"]),
 )
-if SENSITIVITY["parameters"] and SENSITIVITY_POINT not in POINT_VALUES:
-    refuse(
-        f"sweeps.sensitivity: {SENSITIVITY_POINT} is not a grid point of sweeps; "
-        f"grid points: {', '.join(POINTS)}"
-    )
+# the grid point's own runs give the point at each parameter's value in `simulation`; at a
+# point off the grid that value is run in the sensitivity directory too
+SENSITIVITY_ON_GRID = SENSITIVITY_POINT in POINT_VALUES
+SENSITIVITY_CONDITIONS = {
+    c: float(SENSITIVITY[c]) for c in ("ionic_strength", "surface_potential")
+}
 
 
 def _sensitivity_runs():
@@ -58,22 +59,28 @@ def _sensitivity_runs():
             refuse(f"{where}: the parameter is listed twice")
         seen.add(name)
         default = SIMULATION[section][key]
-        values = [canonical(v) for v in sweep["values"]]
+        given_values = list(sweep["values"])
+        values = [canonical(v) for v in given_values]
         if len(set(values)) != len(values):
             refuse(f"{where}: values {sweep['values']!r} list a value twice")
         if default is not None and not isinstance(default, (bool, str)):
             baseline[name] = float(default)
-            if canonical(default) not in values:  # the grid point's own runs
+            if canonical(default) in values:
+                pass  # run like every listed value
+            elif SENSITIVITY_ON_GRID:  # the grid point's own runs
                 for seed in SEEDS:
                     run = (
                         f"{RESULTS}/runs/{SENSITIVITY_POINT}/seed={seed}/trajectory.nc"
                     )
                     rows.append([name, float(default), seed, run])
-        for value, given in zip(values, sweep["values"]):
+            else:  # run the study's value at the off-grid point too
+                given_values.append(default)
+                values.append(canonical(default))
+        for value, given in zip(values, given_values):
             for seed in SEEDS:
                 raw = json.loads(json.dumps(SIMULATION))
                 raw[section][key] = given
-                raw["physics"].update(POINT_VALUES[SENSITIVITY_POINT])
+                raw["physics"].update(SENSITIVITY_CONDITIONS)
                 raw["seed"] = seed
                 try:
                     run_config = _sorted_plain(load_config(raw).to_dict())
