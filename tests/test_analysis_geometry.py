@@ -109,3 +109,18 @@ def test_density_packed_hexagon():
     assert phi["gyration"] == pytest.approx(49 / 55, rel=1e-12)
     rho = density_from_fraction(phi["area2d"], RHO_S, RHO_W)
     assert rho == pytest.approx(RHO_W + 7 / 9 * (RHO_S - RHO_W))
+
+
+def test_two_disc_closed_form_equals_the_working_set_algorithm():
+    # one or two discs take the closed form; a third disc nested inside the first leaves
+    # the minimal circle unchanged but sends the same pair through the general algorithm
+    from claysed.analysis.geometry import enclosing_circle
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        x, y = rng.uniform(0, 5e-6, 2), rng.uniform(0, 5e-6, 2)
+        r = rng.uniform(0.02e-6, 1e-6, 2)
+        if rng.random() < 0.3:  # often one disc inside the other
+            x[1], y[1] = x[0] + rng.uniform(0, 0.5e-6), y[0]
+        a = enclosing_circle(x, y, r)
+        b = enclosing_circle(np.append(x, x[0]), np.append(y, y[0]), np.append(r, 0.5 * r[0]))
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * b[2])

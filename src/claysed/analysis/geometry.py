@@ -111,6 +111,21 @@ def _exact_small(p, r, S, tol):
     return best, basis
 
 
+def _one_or_two(x, y, r):
+    """Minimal circle of one disc, or of two: the larger disc if it holds the other, else
+    ``R = (d + r1 + r2)/2`` centred on the line of centres, ``R - r1`` from the first."""
+    if x.size == 1:
+        return float(x[0]), float(y[0]), float(r[0])
+    dx, dy = float(x[1] - x[0]), float(y[1] - y[0])
+    d = float(np.hypot(dx, dy))
+    big, small = (0, 1) if r[0] >= r[1] else (1, 0)
+    if d + r[small] <= r[big]:
+        return float(x[big]), float(y[big]), float(r[big])
+    R = 0.5 * (d + float(r[0]) + float(r[1]))
+    t = (R - float(r[0])) / d
+    return float(x[0]) + t * dx, float(y[0]) + t * dy, R
+
+
 def enclosing_circle(x, y, radius):
     """Minimal circle enclosing the discs ``(x_i, y_i, radius_i)`` (discs, not centres).
 
@@ -135,6 +150,8 @@ def enclosing_circle(x, y, radius):
         raise ConfigError("enclosing_circle needs equal-length, non-empty x, y, radius")
     if np.any(r < 0):
         raise ConfigError("enclosing_circle: radii must be non-negative")
+    if x.size <= 2:  # one or two discs: the closed forms (half the aggregates are doublets)
+        return _one_or_two(x, y, r)
     # centre and scale for conditioning
     x0, y0 = float(np.mean(x)), float(np.mean(y))
     ext = float(np.max(np.hypot(x - x0, y - y0) + r))
