@@ -12,12 +12,16 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/study_common.smk"
 include: "workflow/rules/forces.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/reproduction.smk"
 include: "workflow/rules/movies.smk"
+include: "workflow/rules/definitions.smk"
+include: "workflow/rules/sensitivity.smk"
+include: "workflow/rules/presets.smk"
 
 
 localrules:
@@ -42,3 +46,6 @@ rule all:
         f"{RESULTS}/tables/reproduction.csv",
         # one movie per condition, the first seed's run (issue 18)
         expand(f"{RESULTS}/movies/{{point}}/movie.mp4", point=POINTS),
+        # contacts, time series, other aggregate definitions, sensitivity (issue 17)
+        DEFINITION_OUTPUTS,
+        SENSITIVITY_OUTPUTS,

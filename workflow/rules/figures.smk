@@ -38,6 +38,7 @@ rule figure6:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(
@@ -67,6 +68,7 @@ rule figure7:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(
@@ -96,6 +98,7 @@ rule max_density_figure:
     input:
         aggregates=f"{RESULTS}/tables/aggregates.csv",
         timeseries=f"{RESULTS}/tables/timeseries.csv",
+        contacts=f"{RESULTS}/tables/contacts.csv",
         experimental=EXPERIMENTAL_FILES,
     output:
         report(
