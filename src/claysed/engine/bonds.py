@@ -60,17 +60,20 @@ def capture_kind(gap, f, slope, rate, r1, r2, psi1, psi2, p):
 def primary_minimum_gap(gap, r1, r2, psi1, psi2, p):
     """Gap (m) of the primary minimum inside ``gap``: the first zero of the net force
     (attractive outside, Born-repulsive inside) found stepping inward from ``born_gap``
-    by 0.1 Angstrom, refined by bisection to 1e-15 m.  Returns -1 if the Born wall cannot
-    hold the pair within ``max_penetration`` (van der Waals beats the linear wall)."""
+    by 0.1 Angstrom (the last step ends at the deepest allowed gap), refined by bisection
+    to 1e-15 m.  Returns -1 if the Born wall cannot hold the pair within
+    ``max_penetration`` (van der Waals beats the linear wall); never when the net force at
+    ``born_gap - max_penetration`` is repulsive, which ``config.load_config`` checks for
+    the largest pair before the run."""
     lowest = p.born_gap - p.max_penetration
     hi = min(gap, p.born_gap)
     lo = hi
     while True:
-        lo = hi - 1e-11
-        if lo < lowest:
-            return -1.0
+        lo = max(hi - 1e-11, lowest)
         if _force(lo, r1, r2, psi1, psi2, p) >= 0.0:
             break
+        if lo <= lowest:
+            return -1.0
         hi = lo
     while hi - lo > 1e-15:
         mid = 0.5 * (lo + hi)

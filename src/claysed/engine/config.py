@@ -300,3 +300,44 @@ def _check_consistency(config: RunConfig) -> None:
             f"numerics.capture_gap = {n.capture_gap:g} m must be smaller than "
             f"numerics.interaction_cutoff = {n.interaction_cutoff:g} m"
         )
+    _check_born_wall(config)
+
+
+def _check_born_wall(config: RunConfig) -> None:
+    """Refuse a Born wall that cannot hold the largest pair the config allows.
+
+    A pair in contact rests where the net force (double layer, van der Waals, Born) is zero
+    inside the wall.  The engine stops a run when that rest lies deeper than
+    ``numerics.max_born_penetration`` below ``physics.born_gap`` (a primary bond's gap, or
+    any pair's gap without bonding).  The pull grows with the particles' size and the wall's
+    push does not, so the two largest particles (``particles.diameter_max``, potential
+    ``physics.surface_potential``) are the pair to check: the net force at the deepest
+    allowed gap must be repulsive.  Without bonding nothing holds a particle resting on
+    another rigidly, so the wall must also carry the buoyant weight of all the others.
+    """
+    from claysed.engine import laws, state  # imported here: numba kernels, compiled on first use
+
+    ph, n = config.physics, config.numerics
+    lowest = ph.born_gap - n.max_born_penetration
+    if lowest <= 0.0:
+        raise ConfigError(
+            f"numerics.max_born_penetration = {n.max_born_penetration:g} m must be smaller than "
+            f"physics.born_gap = {ph.born_gap:g} m (deeper, particles would overlap)"
+        )
+    radius, psi = 0.5 * config.particles.diameter_max, ph.surface_potential
+    params = state.make_params(config, 1.0, 1.0)
+    load = 0.0
+    if not n.bonding:
+        load = (config.particles.num_particles - 1) * float(
+            forces.buoyant_weight(config.particles.diameter_max, ph.solid_density, ph.water_density, ph.gravity))
+    if laws.net_pair_force(lowest, radius, radius, psi, psi, params) - load >= 0.0:
+        return
+    pull = load - laws.net_pair_force(lowest, radius, radius, psi, psi, params._replace(born_k=0.0))
+    carried = " and the buoyant weight of the other particles" if load > 0.0 else ""
+    raise ConfigError(
+        f"physics.born_stiffness = {ph.born_stiffness:g} N/m cannot hold two particles of particles.diameter_max = "
+        f"{config.particles.diameter_max:g} m: at the deepest gap that numerics.max_born_penetration allows "
+        f"({lowest:.3g} m) their attraction{carried} ({pull:.3g} N) exceeds the wall's push "
+        f"({ph.born_stiffness * n.max_born_penetration:.3g} N); physics.born_stiffness must exceed "
+        f"{pull / n.max_born_penetration:.3g} N/m"
+    )

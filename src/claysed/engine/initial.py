@@ -173,8 +173,11 @@ def read_initial_csv(config: RunConfig) -> InitialState:
                         float(d.box_width), float(d.box_height))
 
 
-def check_initial_state(state: InitialState, periodic: bool) -> None:
-    """Refuse particles outside the box or overlapping each other (message names them)."""
+def check_initial_state(state: InitialState, periodic: bool, deepest_gap: float = 0.0) -> None:
+    """Refuse particles outside the box, overlapping each other, or closer than
+    ``deepest_gap`` (m): the engine's run would stop at its first step on a pair that
+    starts deeper in the Born wall than ``numerics.max_born_penetration`` allows (the
+    message names the pair)."""
     x, y, r = state.x, state.y, state.radius
     low_x = 0.0 if periodic else 1.0
     outside = np.flatnonzero((y - r < 0) | (y + r > state.box_height) | (x < 0) | (x >= state.box_width)
@@ -185,7 +188,7 @@ def check_initial_state(state: InitialState, periodic: bool) -> None:
 
     points = np.column_stack([np.mod(x, state.box_width) if periodic else x, y])
     tree = cKDTree(points, boxsize=[state.box_width, np.inf] if periodic else None)
-    pairs = tree.query_pairs(2 * r.max(), output_type="ndarray")
+    pairs = tree.query_pairs(2 * r.max() + max(deepest_gap, 0.0), output_type="ndarray")
     if pairs.size:
         i, j = pairs[:, 0], pairs[:, 1]
         dx = x[i] - x[j]
@@ -198,4 +201,12 @@ def check_initial_state(state: InitialState, periodic: bool) -> None:
             raise ConfigError(
                 f"initial particles {int(i[k])} and {int(j[k])} overlap (gap {gap[k]:.3g} m); "
                 f"{int(bad.sum())} overlapping pair(s) in all"
+            )
+        close = gap < deepest_gap
+        if np.any(close):
+            k = int(np.flatnonzero(close)[0])
+            raise ConfigError(
+                f"initial particles {int(i[k])} and {int(j[k])} start {gap[k]:.3g} m apart, deeper in the Born "
+                f"wall than physics.born_gap - numerics.max_born_penetration = {deepest_gap:.3g} m allows; "
+                f"raise particles.min_initial_gap to at least that ({int(close.sum())} such pair(s) in all)"
             )

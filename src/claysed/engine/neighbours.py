@@ -40,8 +40,11 @@ def min_image(dx, box_w, periodic):
 @numba.njit(cache=True)
 def _cell_list(x, y, radius, box_w, periodic, reach):
     """Bin particles into square cells of side 2 r_max + reach (columns span the period
-    when periodic, or the box plus a cell each side).  Returns (ncx, ncy, cell of each
-    particle, CSR start of each cell, particles by cell)."""
+    when periodic, or the box plus a cell each side), or larger: at most about four cells
+    per particle, so that a box far larger than its particles does not allocate (box /
+    cell)^2 empty cells (1e11 of them for 10 nm particles in a 1 m box).  A larger cell
+    finds the same pairs, and rows are sorted, so the list does not depend on it.
+    Returns (ncx, ncy, cell of each particle, CSR start of each cell, particles by cell)."""
     n = x.size
     rmax = 0.0
     ymin, ymax = y[0], y[0]
@@ -50,6 +53,7 @@ def _cell_list(x, y, radius, box_w, periodic, reach):
         ymin = min(ymin, y[i])
         ymax = max(ymax, y[i])
     cell = 2.0 * rmax + reach
+    cell = max(cell, math.sqrt((box_w + 2.0 * cell) * (ymax - ymin + cell) / (4.0 * n)))
     ncx = max(1, int(box_w // cell)) if periodic else max(1, int((box_w + 2 * cell) // cell))
     ncy = max(1, int((ymax - ymin) // cell) + 1)
     cw = box_w / ncx if periodic else cell

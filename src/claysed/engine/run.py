@@ -202,7 +202,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     started = wallclock.perf_counter()
     state = make_initial_state(config)
     periodic = config.domain.side_boundary == "periodic"
-    check_initial_state(state, periodic)
+    check_initial_state(state, periodic, config.physics.born_gap - config.numerics.max_born_penetration)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
     xs = np.empty((times.size, n))
