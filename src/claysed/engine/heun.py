@@ -37,8 +37,16 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
     of its gap (normal approach, plus the second-order closing of a tangential slide
     s, s^2 / 2(r_i + r_j)) and, with bonding (a sticky floor), no mobile particle falls by
     more than that fraction of its gap to the floor.  A hard floor (no bonding) is a
-    constraint like the walls and bounds nothing.  Returns (dt, i, j, gap) of the
-    limiting pair, j = faults.WALL_FLOOR for the floor."""
+    constraint like the walls and bounds nothing.
+
+    Pairs missing from the list are bound too: their gap is at least cutoff + skin minus
+    twice the largest displacement since the build (at least the cutoff, since the list is
+    rebuilt at half the skin), and they close at most at twice the fastest particle's
+    speed.  Without this a particle settling faster than the list's reach per step fell
+    through a deposited one it had not listed (issue 20).  That bound names the fastest
+    particle (j = faults.NO_PARTICLE) and that smallest possible gap.
+
+    Returns (dt, i, j, gap) of the limiting pair, j = faults.WALL_FLOOR for the floor."""
     frac, radius, label, start, idx = p.displacement_fraction, b.radius, b.label, nl.start, nl.idx
     dt, li, lj, lgap = np.inf, NO_PARTICLE, NO_PARTICLE, np.inf
     for i in range(y.size):
@@ -63,6 +71,15 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
             g = max(y[i] - radius[i], 0.0)
             if frac * g / (-vy[i]) < dt:
                 dt, li, lj, lgap = frac * g / (-vy[i]), i, WALL_FLOOR, g
+    vmax_sq, fastest = 0.0, NO_PARTICLE
+    for i in range(y.size):
+        if vx[i] * vx[i] + vy[i] * vy[i] > vmax_sq:
+            vmax_sq, fastest = vx[i] * vx[i] + vy[i] * vy[i], i
+    if vmax_sq > 0.0:
+        unlisted = p.cutoff + p.skin - 2.0 * math.sqrt(max_displacement_sq(x, y, nl.x_ref, nl.y_ref))
+        bound = frac * unlisted / (2.0 * math.sqrt(vmax_sq))
+        if bound < dt:
+            dt, li, lj, lgap = bound, fastest, NO_PARTICLE, unlisted
     return dt, li, lj, lgap
 
 
