@@ -112,7 +112,7 @@ def main(argv=None) -> None:
     elapsed = time.perf_counter() - started
     total = sum(counts.values())
     print(f"config search: {total} draws (seed {args.seed}, at most {MAX_STEPS} steps per frame) in {elapsed:.0f} s")
-    for kind in ("finished", "refused", "too_slow", *BROKEN):
+    for kind in ("finished", "refused", "too_slow", "fixed_step_fault", *BROKEN):
         print(f"  {kind:16s} {counts[kind]:6d}")
     print("refused before the run, by the key the message names first:")
     for key, count in refused_by.most_common():

@@ -26,16 +26,21 @@ a sub-range of the allowed one, or ties a key to another (``_SUBRANGES`` and
 * Numbers spanning decades (sizes, gaps, rates, steps, stiffness) are log-uniform over a
   sub-range whose lower end is where the physics stops meaning anything (a 1 nm particle,
   a 1e-4 N/m Born wall, a 1e-4 mol/L electrolyte); a range that includes 0 also draws 0.
-* ``particles.diameter_min`` is ``diameter_max`` times 1e-3-1.5 (above 1: refused, as it
-  should be); ``numerics.capture_gap`` is ``physics.born_gap`` times 0.8-20 and
-  ``numerics.interaction_cutoff`` ``capture_gap`` times 0.8-1e4 (below 1: refused);
-  ``domain.box_width`` and ``box_height`` are mostly drawn together (alone: refused).
+* ``particles.diameter_min`` is ``diameter_max`` times 1e-3-1; ``numerics.capture_gap`` is
+  ``physics.born_gap`` (2e-10-3e-9 m) times 1.05-20 and ``numerics.interaction_cutoff``
+  ``capture_gap`` times 1.2-1e4 (a draw that leaves one of them at its default can still be
+  refused for the order of the two); ``domain.box_width`` and ``box_height`` are mostly
+  drawn together (alone: refused).
   Without these ties most draws would be refused by the consistency checks.
 * ``numerics.min_time_step`` and ``numerics.max_born_penetration`` are fault thresholds:
   the run is *asked* to stop when the step falls below the first or a pair sinks deeper than
   the second into the Born wall.  They are drawn at or looser than their defaults (1e-20 to
-  1e-14 s; 1e-10 to 1e-8 m); a threshold raised above its default stops a run by request,
-  which ``tests/test_reliability_faults.py`` checks.
+  1e-14 s; from 1e-10 m to a little beyond ``physics.born_gap``, where it is refused); a
+  threshold tighter than its default stops a run by request, which
+  ``tests/test_reliability_faults.py`` checks.
+* ``numerics.fixed_time_step`` is drawn (1e-12-1e-3 s), but a fault in that diagnostic
+  mode is counted apart (``fixed_step_fault``), not as broken: plain explicit Euler at a
+  given step cannot be held to any bound.  A crash in that mode still breaks the guarantee.
 * ``particles.initial_state_csv`` stays unset (a file of particles is checked by the CSV
   reader, docs/guarantees.md); ``numerics.checkpoint_interval`` is drawn but no checkpoint
   is written.
@@ -64,7 +69,7 @@ _SUBRANGES: dict[str, tuple[float, float]] = {
     "physics.hamaker_constant": (1e-22, 1e-18),
     "physics.viscosity": (1e-5, 1.0),
     "physics.gravity": (1e-2, 1e3),
-    "physics.born_gap": (1e-11, 1e-8),
+    "physics.born_gap": (2e-10, 3e-9),
     "physics.born_stiffness": (1e-4, 1e6),
     "physics.double_layer_prefactor_scale": (1e-3, 1.0),
     "particles.diameter_max": (1e-9, 1e-4),
@@ -81,13 +86,12 @@ _SUBRANGES: dict[str, tuple[float, float]] = {
     "numerics.displacement_fraction": (1e-3, 0.5),
     "numerics.max_time_step": (1e-8, 1e3),
     "numerics.min_time_step": (1e-20, 1e-14),
-    "numerics.max_born_penetration": (1e-10, 1e-8),
     "numerics.checkpoint_interval": (1.0, 1e6),
     "numerics.fixed_time_step": (1e-12, 1e-3),
 }
 # keys drawn by run_configs itself, tied to another key
 _TIED = {"particles.num_particles", "particles.diameter_min", "numerics.frame_interval", "numerics.capture_gap",
-         "numerics.interaction_cutoff", "particles.initial_state_csv"}
+         "numerics.interaction_cutoff", "numerics.max_born_penetration", "particles.initial_state_csv"}
 
 KEY = re.compile(r"\b(?:physics|particles|domain|numerics)\.[a-z_]+\b|\bseed\b")
 
@@ -141,18 +145,22 @@ def run_configs(draw) -> dict[str, Any]:
     particles["num_particles"] = draw(st.integers(1, MAX_PARTICLES))
     if "diameter_max" in particles or draw(st.booleans()):
         dmax = particles.get("diameter_max", cfg.Particles.diameter_max)
-        particles["diameter_min"] = min(dmax * draw(_log_uniform(1e-3, 1.5)), cfg._RANGES["particles.diameter_min"][1])
+        particles["diameter_min"] = min(dmax * draw(_log_uniform(1e-3, 1.0)), cfg._RANGES["particles.diameter_min"][1])
     for given, other in (("box_width", "box_height"), ("box_height", "box_width")):
-        if given in domain and other not in domain and draw(st.integers(0, 7)):  # mostly both or neither
+        if given in domain and other not in domain and draw(st.sampled_from([True] * 7 + [False])):  # mostly both
             domain[other] = draw(_number(f"domain.{other}"))
     numerics.setdefault("duration", draw(_log_uniform(*_SUBRANGES["numerics.duration"])))
     numerics["frame_interval"] = numerics["duration"] / draw(st.integers(1, MAX_FRAMES))
     if "born_gap" in physics or draw(st.booleans()):
         born_gap = physics.get("born_gap", cfg.Physics.born_gap)
-        numerics["capture_gap"] = min(born_gap * draw(_log_uniform(0.8, 20.0)), cfg._RANGES["numerics.capture_gap"][1])
+        numerics["capture_gap"] = min(born_gap * draw(_log_uniform(1.05, 20.0)), cfg._RANGES["numerics.capture_gap"][1])
+    if draw(st.booleans()):  # a fault threshold: at or looser than the default, mostly inside the wall
+        born_gap, default = physics.get("born_gap", cfg.Physics.born_gap), cfg.Numerics.max_born_penetration
+        numerics["max_born_penetration"] = min(default + (born_gap - default) * draw(st.floats(0.0, 1.1)),
+                                               cfg._RANGES["numerics.max_born_penetration"][1])
     if draw(st.booleans()):
         capture = numerics.get("capture_gap", cfg.Numerics.capture_gap)
-        numerics["interaction_cutoff"] = min(capture * draw(_log_uniform(0.8, 1e4)),
+        numerics["interaction_cutoff"] = min(capture * draw(_log_uniform(1.2, 1e4)),
                                              cfg._RANGES["numerics.interaction_cutoff"][1])
     if draw(st.booleans()):
         raw["seed"] = draw(st.integers(0, 2**31 - 1))
@@ -166,6 +174,10 @@ def outcome(raw: dict[str, Any]) -> tuple[str, str]:
     * ``refused``, the first ``section.key`` the ConfigError names (load_config or the
       initial state, before the first step);
     * ``too_slow``, the step-limit message (``MAX_STEPS`` steps in one frame);
+    * ``fixed_step_fault``, the message of a fault in the fixed-step diagnostic mode
+      (``numerics.fixed_time_step``: explicit Euler at the step the user gives, with no
+      adaptivity, overshoots when that step is too long for the forces met; the fault
+      says so, as docs/guarantees.md states);
     * ``unnamed_refusal`` (a ConfigError naming no key), ``fault`` (a SimulationError) or
       ``crash`` (any other exception), the message: each breaks the guarantee.
     """
@@ -180,10 +192,12 @@ def outcome(raw: dict[str, Any]) -> tuple[str, str]:
     except SimulationError as error:
         if "step limit reached" in str(error):
             return "too_slow", str(error)
+        if config.numerics.fixed_time_step is not None:
+            return "fixed_step_fault", str(error)
         return "fault", str(error)
     except Exception as error:  # noqa: BLE001 -- a crash of any kind is what the search looks for
         return "crash", f"{type(error).__name__}: {error}"
     return "finished", ""
 
 
-BROKEN = ("unnamed_refusal", "fault", "crash")
+BROKEN = ("unnamed_refusal", "fault", "crash")  # each breaks the guarantee

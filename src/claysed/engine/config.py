@@ -324,6 +324,18 @@ def _check_born_wall(config: RunConfig) -> None:
             f"numerics.max_born_penetration = {n.max_born_penetration:g} m must be smaller than "
             f"physics.born_gap = {ph.born_gap:g} m (deeper, particles would overlap)"
         )
+    if not n.bonding and n.fixed_time_step is None:
+        # without bonds, touching pairs rest in the wall; the adaptive step then stays below
+        # stiffness_factor / (born_stiffness x the two smallest particles' mobility)
+        mobility = 2.0 / float(forces.stokes_drag_coefficient(config.particles.diameter_min, ph.viscosity))
+        dt_wall = n.stiffness_factor / (ph.born_stiffness * mobility)
+        if dt_wall < n.min_time_step:
+            raise ConfigError(
+                f"particles.diameter_min = {config.particles.diameter_min:g} m is too mobile for the Born wall "
+                f"without bonding: two such particles in contact need steps of {dt_wall:.3g} s, below "
+                f"numerics.min_time_step = {n.min_time_step:g} s; raise particles.diameter_min or "
+                f"physics.viscosity, or lower physics.born_stiffness or numerics.min_time_step"
+            )
     radius, psi = 0.5 * config.particles.diameter_max, ph.surface_potential
     params = state.make_params(config, 1.0, 1.0)
     load = 0.0
