@@ -123,20 +123,40 @@ def test_penetration_threshold_beyond_the_wall_is_refused(monkeypatch):
 
 
 # -- a pair that starts deeper in the wall than the threshold ---------------------------
-# Found: 1 nm particles with particles.min_initial_gap = 0.1 nm stopped at t = 0.
-CLOSE = {"particles": {"num_particles": 50, "diameter_min": 1e-9, "diameter_max": 1e-9, "min_initial_gap": 1e-10},
+# Found: 1 nm particles in a viscous liquid with particles.min_initial_gap = 0.1 nm stopped
+# at t = 0.
+CLOSE = {"physics": {"viscosity": 1.0},
+         "particles": {"num_particles": 50, "diameter_min": 1e-9, "diameter_max": 1e-9, "min_initial_gap": 1e-10},
          "numerics": {"duration": 1e-6, "frame_interval": 1e-6}}
 
 
 def test_initial_pair_deeper_than_the_threshold_is_refused(monkeypatch):
     message = _refusal(CLOSE)
-    assert re.fullmatch(r"initial particles \d+ and \d+ start [0-9.e+-]+ m apart, deeper in the Born wall than "
+    assert re.fullmatch(r"particles.min_initial_gap: initial particles \d+ and \d+ start [0-9.e+-]+ m apart, deeper in the Born wall than "
                         r"physics.born_gap - numerics.max_born_penetration = 5e-10 m allows; raise "
                         r"particles.min_initial_gap to at least that \(\d+ such pair\(s\) in all\)", message), message
     original = initial.check_initial_state
     monkeypatch.setattr(run, "check_initial_state", lambda state, periodic, deepest=0.0: original(state, periodic))
     with pytest.raises(SimulationError, match=r"at t = 0 s: Born-wall penetration"):
         simulate(load_config(CLOSE), progress=False)
+
+
+# -- particles too mobile for the Born wall ---------------------------------------------
+# Found: 4 pm - 1 nm particles starting 0.1 nm apart (inside the wall) collapsed the step at
+# t = 0 ("dt = 2.64e-15 s"); without bonding, 0.01-1 nm particles once in contact.
+TINY = {"particles": {"num_particles": 12, "diameter_min": 4.242543301702488e-12, "diameter_max": 1e-9,
+                      "min_initial_gap": 1e-10},
+        "numerics": {"duration": 1.8894143818731796e-06, "frame_interval": 1.8894143818731796e-06,
+                     "max_born_penetration": 2.781425169520605e-10}}
+
+
+def test_particles_too_mobile_for_the_born_wall_are_refused(monkeypatch):
+    message = _refusal(TINY)
+    assert message.startswith("particles.diameter_min = 4.24254e-12 m is too mobile for the Born wall: two such "
+                              "particles in contact need steps of "), message
+    monkeypatch.setattr(config_module, "_check_born_wall", lambda config: None)
+    with pytest.raises(SimulationError, match="time step collapsed below numerics.min_time_step"):
+        simulate(load_config(TINY), progress=False)
 
 
 # -- a box far larger than its particles ------------------------------------------------

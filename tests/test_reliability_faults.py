@@ -3,8 +3,11 @@
 diagnostic (simulated time, particle ids, the offending quantity) and leaves no trajectory.
 
 Every run goes through the ``claysed simulate`` command (in-process, ``claysed.cli.main``),
-which is what a user runs; the one fault that no valid config can reach (a non-finite force)
-is provoked by handing the driver a state that validation would refuse.
+which is what a user runs.  The faults that no valid config reaches are provoked behind
+validation's back: a non-finite force (a NaN potential handed to the driver) and Born-wall
+penetration (``load_config`` refuses a Born wall too soft for the largest pair since issue
+20, so the check is taken out for those two tests; ``test_soft_born_wall_is_refused``
+checks the refusal).
 """
 
 from __future__ import annotations
@@ -82,6 +85,24 @@ def test_step_collapse_names_time_pair_step_and_gap(tmp_path, capsys):
 SOFT_WALL = {"double_layer_model": "none", "hamaker_constant": 1e-18, "born_stiffness": 1e-3}
 
 
+def test_soft_born_wall_is_refused(tmp_path, capsys):
+    status, out = simulate_cli(tmp_path, PAIR, physics=SOFT_WALL)
+    err = capsys.readouterr().err.strip()
+    assert status == 2 and "\n" not in err and "Traceback" not in err
+    assert err.startswith("claysed: error: physics.born_stiffness = 0.001 N/m cannot hold two particles of "
+                          "particles.diameter_max = 1e-06 m"), err
+    assert_no_output(out)
+
+
+@pytest.fixture
+def no_born_wall_check(monkeypatch):
+    """Let a Born wall too soft for its pairs through validation (see the module docstring)."""
+    from claysed.engine import config
+
+    monkeypatch.setattr(config, "_check_born_wall", lambda cfg: None)
+
+
+@pytest.mark.usefixtures("no_born_wall_check")
 def test_born_penetration_without_bonding_names_pair_and_gap(tmp_path, capsys):
     status, out = simulate_cli(tmp_path, PAIR, physics=SOFT_WALL, numerics={"bonding": False})
     message = diagnostic(capsys)
@@ -94,6 +115,7 @@ def test_born_penetration_without_bonding_names_pair_and_gap(tmp_path, capsys):
     assert_no_output(out)
 
 
+@pytest.mark.usefixtures("no_born_wall_check")
 def test_born_penetration_at_capture_names_pair_and_floor(tmp_path, capsys):
     # with bonding, the pair is captured at capture_gap; its primary minimum lies below the
     # allowed floor, so the bond is refused rather than placed inside the wall

@@ -314,6 +314,8 @@ def _check_born_wall(config: RunConfig) -> None:
     ``physics.surface_potential``) are the pair to check: the net force at the deepest
     allowed gap must be repulsive.  Without bonding nothing holds a particle resting on
     another rigidly, so the wall must also carry the buoyant weight of all the others.
+    And the adaptive step must be able to resolve two of the smallest particles in contact
+    (the wall's stiffness times their mobility) above ``numerics.min_time_step``.
     """
     from claysed.engine import laws, state  # imported here: numba kernels, compiled on first use
 
@@ -324,18 +326,20 @@ def _check_born_wall(config: RunConfig) -> None:
             f"numerics.max_born_penetration = {n.max_born_penetration:g} m must be smaller than "
             f"physics.born_gap = {ph.born_gap:g} m (deeper, particles would overlap)"
         )
-    if not n.bonding and n.fixed_time_step is None:
-        # without bonds, touching pairs rest in the wall; the adaptive step then stays below
-        # stiffness_factor / (born_stiffness x the two smallest particles' mobility)
+    if n.fixed_time_step is None:
+        # a pair inside the wall (without bonding, or one that starts there or is held off
+        # capture by a barrier) needs dt <= stiffness_factor / (born_stiffness x mobility)
         mobility = 2.0 / float(forces.stokes_drag_coefficient(config.particles.diameter_min, ph.viscosity))
         dt_wall = n.stiffness_factor / (ph.born_stiffness * mobility)
         if dt_wall < n.min_time_step:
             raise ConfigError(
-                f"particles.diameter_min = {config.particles.diameter_min:g} m is too mobile for the Born wall "
-                f"without bonding: two such particles in contact need steps of {dt_wall:.3g} s, below "
-                f"numerics.min_time_step = {n.min_time_step:g} s; raise particles.diameter_min or "
-                f"physics.viscosity, or lower physics.born_stiffness or numerics.min_time_step"
+                f"particles.diameter_min = {config.particles.diameter_min:g} m is too mobile for the Born wall: "
+                f"two such particles in contact need steps of {dt_wall:.3g} s, below numerics.min_time_step = "
+                f"{n.min_time_step:g} s; raise particles.diameter_min or physics.viscosity, or lower "
+                f"physics.born_stiffness or numerics.min_time_step"
             )
+    if config.particles.num_particles < 2:
+        return  # no pair to hold
     radius, psi = 0.5 * config.particles.diameter_max, ph.surface_potential
     params = state.make_params(config, 1.0, 1.0)
     load = 0.0

@@ -75,7 +75,7 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
     for i in range(y.size):
         if vx[i] * vx[i] + vy[i] * vy[i] > vmax_sq:
             vmax_sq, fastest = vx[i] * vx[i] + vy[i] * vy[i], i
-    if vmax_sq > 0.0:
+    if vmax_sq > 0.0 and y.size > 1:  # a lone particle has no pair to miss
         unlisted = p.cutoff + p.skin - 2.0 * math.sqrt(max_displacement_sq(x, y, nl.x_ref, nl.y_ref))
         bound = frac * unlisted / (2.0 * math.sqrt(vmax_sq))
         if bound < dt:

@@ -206,7 +206,8 @@ def check_initial_state(state: InitialState, periodic: bool, deepest_gap: float 
         if np.any(close):
             k = int(np.flatnonzero(close)[0])
             raise ConfigError(
-                f"initial particles {int(i[k])} and {int(j[k])} start {gap[k]:.3g} m apart, deeper in the Born "
-                f"wall than physics.born_gap - numerics.max_born_penetration = {deepest_gap:.3g} m allows; "
-                f"raise particles.min_initial_gap to at least that ({int(close.sum())} such pair(s) in all)"
+                f"particles.min_initial_gap: initial particles {int(i[k])} and {int(j[k])} start {gap[k]:.3g} m "
+                f"apart, deeper in the Born wall than physics.born_gap - numerics.max_born_penetration = "
+                f"{deepest_gap:.3g} m allows; raise particles.min_initial_gap to at least that "
+                f"({int(close.sum())} such pair(s) in all)"
             )
