@@ -315,7 +315,9 @@ def _check_born_wall(config: RunConfig) -> None:
     allowed gap must be repulsive.  Without bonding nothing holds a particle resting on
     another rigidly, so the wall must also carry the buoyant weight of all the others.
     And the adaptive step must be able to resolve two of the smallest particles in contact
-    (the wall's stiffness times their mobility) above ``numerics.min_time_step``.
+    (the wall's stiffness times their mobility) above ``numerics.min_time_step`` (above its
+    default, if it is set higher: a raised threshold stops a run by request).  A single
+    particle has no pair, and is not checked.
     """
     from claysed.engine import laws, state  # imported here: numba kernels, compiled on first use
 
@@ -326,20 +328,22 @@ def _check_born_wall(config: RunConfig) -> None:
             f"numerics.max_born_penetration = {n.max_born_penetration:g} m must be smaller than "
             f"physics.born_gap = {ph.born_gap:g} m (deeper, particles would overlap)"
         )
+    if config.particles.num_particles < 2:
+        return  # no pair to hold
+    # a min_time_step raised above its default is a fault threshold: it stops a run by request
+    floor = min(n.min_time_step, Numerics.min_time_step)
     if n.fixed_time_step is None:
         # a pair inside the wall (without bonding, or one that starts there or is held off
         # capture by a barrier) needs dt <= stiffness_factor / (born_stiffness x mobility)
         mobility = 2.0 / float(forces.stokes_drag_coefficient(config.particles.diameter_min, ph.viscosity))
         dt_wall = n.stiffness_factor / (ph.born_stiffness * mobility)
-        if dt_wall < n.min_time_step:
+        if dt_wall < floor:
             raise ConfigError(
                 f"particles.diameter_min = {config.particles.diameter_min:g} m is too mobile for the Born wall: "
                 f"two such particles in contact need steps of {dt_wall:.3g} s, below numerics.min_time_step = "
-                f"{n.min_time_step:g} s; raise particles.diameter_min or physics.viscosity, or lower "
+                f"{floor:g} s; raise particles.diameter_min or physics.viscosity, or lower "
                 f"physics.born_stiffness or numerics.min_time_step"
             )
-    if config.particles.num_particles < 2:
-        return  # no pair to hold
     radius, psi = 0.5 * config.particles.diameter_max, ph.surface_potential
     params = state.make_params(config, 1.0, 1.0)
     load = 0.0
