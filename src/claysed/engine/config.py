@@ -348,8 +348,8 @@ def _check_born_wall(config: RunConfig) -> None:
     params = state.make_params(config, 1.0, 1.0)
     load = 0.0
     if not n.bonding:
-        load = (config.particles.num_particles - 1) * float(
-            forces.buoyant_weight(config.particles.diameter_max, ph.solid_density, ph.water_density, ph.gravity))
+        load = (config.particles.num_particles - 1) * abs(float(  # lighter than the liquid: pressed up
+            forces.buoyant_weight(config.particles.diameter_max, ph.solid_density, ph.water_density, ph.gravity)))
     if laws.net_pair_force(lowest, radius, radius, psi, psi, params) - load >= 0.0:
         return
     pull = load - laws.net_pair_force(lowest, radius, radius, psi, psi, params._replace(born_k=0.0))
