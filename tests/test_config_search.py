@@ -26,7 +26,7 @@ from claysed.errors import ConfigError, SimulationError
 from config_space import BROKEN, KEY, outcome, run_configs
 from engine_helpers import run_particles
 
-# ~0.1-0.3 s a draw on the 2-core machine: the search takes well under a minute
+# 150 derandomised draws take ~10 s on the 2-core machine (most are refused or short)
 SEARCH_EXAMPLES = 150
 
 
