@@ -111,7 +111,8 @@ def preflight(config: RunConfig) -> None:
     positions, and in Brownian mode the inner gap and the method's limits
     (:func:`claysed.engine.barrier.inner_gap`).  Raises ConfigError naming the key."""
     state = make_initial_state(config)
-    check_initial_state(state, config.domain.side_boundary == "periodic")
+    check_initial_state(state, config.domain.side_boundary == "periodic",
+                        config.physics.born_gap - config.numerics.max_born_penetration)
     if config.physics.brownian:
         n = state.radius.size
         _setup(config, state, state.x.copy(), state.y.copy(), np.arange(n), np.ones(n, np.bool_), np.full(n, np.nan))
@@ -255,7 +256,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     started = wallclock.perf_counter()
     state = make_initial_state(config) if initial is None else initial.state
     periodic = config.domain.side_boundary == "periodic"
-    check_initial_state(state, periodic)
+    check_initial_state(state, periodic, config.physics.born_gap - config.numerics.max_born_penetration)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
     if initial is not None:
