@@ -46,7 +46,7 @@ def test_the_search_space_reaches_runs_and_refusals():
     kinds: list[str] = []
 
     @seed(0)
-    @settings(max_examples=40, phases=(Phase.generate,), database=None, deadline=None,
+    @settings(max_examples=60, phases=(Phase.generate,), database=None, deadline=None,
               suppress_health_check=list(HealthCheck))
     @given(run_configs())
     def draw(raw):
