@@ -85,7 +85,8 @@ def test_doublet_rotates_with_its_rotational_drag(tmp_path):
     width = 400e-6
     xc = (np.arange(k) % 20 + 0.5) * width / 20
     yc = 20e-6 + (np.arange(k) // 20) * 20e-6
-    x = np.column_stack([xc - 0.50025e-6, xc + 0.50025e-6]).ravel()
+    x = np.column_stack([xc - 0.50035e-6, xc + 0.50035e-6]).ravel()  # 0.7 nm apart: inside the Born gap
+    # but above the deepest gap a run may start at (born_gap - max_born_penetration = 0.5 nm)
     y = np.repeat(yc, 2)
     cfg = load_config({"physics": {"brownian": True, "double_layer_model": "none", "gravity": 0.0,
                                    "hamaker_constant": 1e-18, "born_stiffness": 1e4},
