@@ -86,7 +86,7 @@ FORCE_JOBS = {"force_figure4_table": 1, "force_study_tables": 1, "force_born_che
 STUDY_SINGLETONS = {"combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
                     "max_density_figure": 1, "reproduction": 1, "all": 1,
                     "combine_contacts": 1, "combine_source": 1, "density_figure_source": 3,
-                    "sensitivity_table": 1, "sensitivity_figure": 1, "timeseries_figures": 1}
+                    "sensitivity_table": 1, "sensitivity_figure": 1}
 
 
 @pytest.fixture(scope="module")
@@ -103,8 +103,9 @@ def test_default_dry_run_job_counts(fresh):
     # 8 grid points x 3 seeds
     # and one movie per grid point; per run one job for its contacts and well-rule tables,
     # and the sensitivity sweep: 2 area fractions x 3 seeds at (1 M, 50 mV)
+    # and one time-series figure per grid point
     assert planned_jobs(fresh) == {"simulate": 24, "analyse": 24, "movie": 8, "analyse_definitions": 24,
-                                   "simulate_sensitivity": 6, **STUDY_SINGLETONS,
+                                   "simulate_sensitivity": 6, "timeseries_figure": 8, **STUDY_SINGLETONS,
                                    **FORCE_JOBS}
 
 
@@ -355,7 +356,10 @@ def test_report_renders_in_a_real_browser(tiny, tmp_path):
     from playwright.sync_api import sync_playwright
 
     report = tiny / "results/report.html"
-    produced = {str(p.relative_to(tiny)) for pattern in ("figures/*.png", "tables/*.html", "forces/*.html")
+    # every report item: figures (the other definitions' and the time series too), table
+    # pages and movies
+    produced = {str(p.relative_to(tiny)) for pattern in ("figures/**/*.png", "tables/*.html",
+                                                          "forces/*.html", "movies/**/*.mp4")
                 for p in (tiny / "results").glob(pattern)}
     problems, downloads = [], []
     with sync_playwright() as pw:
@@ -370,25 +374,31 @@ def test_report_renders_in_a_real_browser(tiny, tmp_path):
             assert set(page.evaluate("Object.keys(results)")) == produced
             # label -> what it is: a figure (PNG), a discussion page or a table page
             kinds = {label: "figure" if mime.startswith("image/") else
+                     "movie" if mime.startswith("video/") else
                      "page" if "discussion" in label else "table"
                      for label, mime in page.evaluate(
                          "Object.values(results).map(r => [r.labels.item, r.mime_type])")}
             assert len(kinds) == len(produced)  # one label per item, none repeated
-            shown = {"figure": 0, "table": 0, "page": 0}
-            for category in ("Force laws", "Aggregation", "Reproduction", "Tables"):
+            shown = {"figure": 0, "table": 0, "page": 0, "movie": 0}
+            for category in ("Force laws", "Aggregation", "Aggregation, other definitions",
+                             "Time series", "Sensitivity", "Movies", "Reproduction", "Tables"):
                 page.goto(report.as_uri())  # back to the list of categories
                 page.get_by_text(category, exact=True).first.click()
                 rows = page.locator("tr:has(a[iconname=eye])")
                 rows.first.wait_for()
                 for k in range(rows.count()):
                     item = rows.nth(k).locator("td").all_inner_texts()[0]
-                    assert not item.endswith((".png", ".html")), (category, item)  # a label
+                    assert not item.endswith((".png", ".html", ".mp4")), (category, item)  # a label
                     kind = kinds[item]
                     rows.nth(k).locator("a[iconname=eye]").click()
                     if kind == "figure":
                         image = page.locator("#app img").first
                         image.wait_for()
                         assert image.evaluate("i => i.complete && i.naturalWidth > 0"), item
+                    elif kind == "movie":
+                        video = page.locator("#app video").first
+                        video.wait_for(state="attached")
+                        assert video.evaluate("v => !!(v.currentSrc || v.querySelector('source'))"), item
                     else:
                         frame = page.frame_locator("iframe").first
                         if kind == "table":
@@ -401,6 +411,7 @@ def test_report_renders_in_a_real_browser(tiny, tmp_path):
                     shown[kind] += 1
             assert shown["figure"] == len([p for p in produced if p.endswith(".png")])
             assert shown["table"] + shown["page"] == len([p for p in produced if p.endswith(".html")])
+            assert shown["movie"] == len([p for p in produced if p.endswith(".mp4")])
             # a table opens in place: the summary's columns inside the report, no download
             page.goto(report.as_uri())
             page.get_by_text("Tables", exact=True).first.click()
@@ -456,7 +467,7 @@ def test_tiny_study_is_complete(tiny):
 FIGURE_JOBS = {"figure4_paper": 1, "figure4_study": 1, "figure5": 1, "figure6": 1,
                "figure7": 1, "max_density_figure": 1,
                # the well rule's Figures 6, 7, max density; a time series per grid point
-               "density_figure_source": 3, "timeseries_figures": 1, "sensitivity_figure": 1}
+               "density_figure_source": 3, "timeseries_figure": 2, "sensitivity_figure": 1}
 
 
 @pytest.mark.slow
@@ -503,7 +514,9 @@ def test_sweep_change_reruns_only_its_simulations(tiny):
         "max_density_figure": 1, "reproduction": 1, "all": 1,
         # its contacts and well-rule tables, and what pools them
         "analyse_definitions": 1, "combine_contacts": 1, "combine_source": 1,
-        "density_figure_source": 3, "timeseries_figures": 1}
+        "density_figure_source": 3,
+        # the pooled contacts change: the time series of all three grid points
+        "timeseries_figure": 3}
     assert f"{RUN.format('0.1', '0.05', 1)}/trajectory.nc" in out
 
 

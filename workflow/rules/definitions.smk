@@ -13,7 +13,7 @@ wildcard_constraints:
 localrules:
     analyse_definitions,
     combine_contacts,
-    timeseries_figures,
+    timeseries_figure,
     combine_source,
     density_figure_source,
 
@@ -47,35 +47,41 @@ rule combine_contacts:
     input:
         expand("{run}/contacts.csv", run=RUNS),
     output:
-        report(
-            f"{RESULTS}/tables/contacts.csv",
+        table=f"{RESULTS}/tables/contacts.csv",
+        page=report(
+            f"{RESULTS}/tables/contacts.html",
             caption="../report/contacts.rst",
             category="Tables",
+            labels={"item": "Contacts per run and frame"},
         ),
     log:
         f"{RESULTS}/logs/combine_contacts.log",
     conda:
         "../envs/claysed.yaml"
+    params:
+        title="Contacts and clustered fractions per run and stored frame",
     script:
         "../scripts/concat_tables.py"
 
 
-rule timeseries_figures:
+rule timeseries_figure:
     input:
         f"{RESULTS}/tables/contacts.csv",
     output:
-        [
-            report(
-                path, caption="../report/timeseries_figure.rst", category="Time series"
-            )
-            for path in TIMESERIES_FIGURES
-        ],
+        report(
+            f"{RESULTS}/figures/timeseries/{POINT}.png",
+            caption="../report/timeseries_figure.rst",
+            category="Time series",
+            labels={"item": "Series {ionic_strength} mol/L, {surface_potential} V"},
+        ),
     log:
-        f"{RESULTS}/logs/figures/timeseries.log",
+        f"{RESULTS}/logs/figures/timeseries/{POINT}.log",
     conda:
         "../envs/claysed.yaml"
     params:
-        conditions=[[POINT_VALUES[p][c] for c in CONDITIONS] for p in POINTS],
+        condition=lambda wildcards: [
+            POINT_VALUES[point_of(wildcards)][c] for c in CONDITIONS
+        ],
         dpi=FIGURES["dpi"],
     script:
         "../scripts/timeseries_figure.py"
@@ -115,6 +121,7 @@ rule density_figure_source:
             f"{RESULTS}/figures/{{source}}/{{figure}}.png",
             caption="../report/density_figure_source.rst",
             category="Aggregation, other definitions",
+            labels={"item": "{figure} under the {source} definition"},
         ),
     log:
         f"{RESULTS}/logs/figures/{{source}}/{{figure}}.log",

@@ -10,10 +10,7 @@ rule movie:
             f"{RESULTS}/movies/{POINT}/movie.mp4",
             caption="../report/movie.rst",
             category="Movies",
-            labels={
-                "ionic strength [mol/L]": "{ionic_strength}",
-                "surface potential [V]": "{surface_potential}",
-            },
+            labels={"item": "Movie at {ionic_strength} mol/L, {surface_potential} V"},
         ),
     log:
         f"{RESULTS}/logs/movie/{POINT}.log",

@@ -17,6 +17,7 @@ rule presets_figure:
             "results/reproduction/presets_figures.png",
             caption="../report/presets_figure.rst",
             category="Reproduction",
+            labels={"item": "Figures 6, 7 and max density of every preset"},
         ),
     log:
         "results/logs/presets_figure.log",

@@ -40,10 +40,12 @@ rule sensitivity_table:
     input:
         [row[3] for row in SENSITIVITY_ROWS],
     output:
-        report(
-            f"{RESULTS}/tables/sensitivity.csv",
+        table=f"{RESULTS}/tables/sensitivity.csv",
+        page=report(
+            f"{RESULTS}/tables/sensitivity.html",
             caption="../report/sensitivity_table.rst",
             category="Sensitivity",
+            labels={"item": "Sensitivity table"},
         ),
     log:
         f"{RESULTS}/logs/sensitivity_table.log",
@@ -67,6 +69,7 @@ rule sensitivity_figure:
             f"{RESULTS}/figures/sensitivity.png",
             caption="../report/sensitivity.rst",
             category="Sensitivity",
+            labels={"item": "Sensitivity of aggregation to the swept parameters"},
         ),
     log:
         f"{RESULTS}/logs/figures/sensitivity.log",

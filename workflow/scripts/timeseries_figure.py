@@ -1,4 +1,4 @@
-"""The time-series figure of every condition, from the pooled contacts table."""
+"""The time-series figure of one condition, from the pooled contacts table."""
 
 import logging
 import sys
@@ -13,8 +13,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the lo
 logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(message)s")
 p = snakemake.params
 contacts = pd.read_csv(snakemake.input[0])
-for (ionic, potential), path in zip(p.conditions, snakemake.output):
-    rows = contacts[np.isclose(contacts["ionic_strength"], ionic)
-                    & np.isclose(contacts["surface_potential"], potential)]
-    style.save(timeseries_figure(rows), path, dpi=p.dpi)
-    logging.info("wrote %s from %d runs", path, rows["run"].nunique())
+ionic, potential = p.condition
+rows = contacts[np.isclose(contacts["ionic_strength"], ionic)
+                & np.isclose(contacts["surface_potential"], potential)]
+style.save(timeseries_figure(rows), snakemake.output[0], dpi=p.dpi)
+logging.info("wrote %s from %d runs", snakemake.output[0], rows["run"].nunique())
