@@ -36,7 +36,8 @@ tables = {
     "comparison": compare(pooled, experimental),
     "max_density": max_density_table(aggregates, timeseries),
 }
-# the tables the report shows, as HTML pages (a CSV would only be offered for download)
+# the tables the report shows, as HTML pages (a CSV would only be offered for download);
+# rule combine_source (the other aggregate definitions, definitions.smk) declares no pages
 titles = {
     "timeseries": "Aggregates per run and stored frame",
     "final": "Aggregates of the last frame of every run",
@@ -47,6 +48,6 @@ titles = {
 for name, table in tables.items():
     write_text_atomic(snakemake.output[name], table.to_csv(index=False))
     logging.info("%s: %d rows -> %s", name, len(table), snakemake.output[name])
-    if name in titles:
+    if name in titles and f"{name}_page" in snakemake.output.keys():
         csv_name = snakemake.output[name].rsplit("/", 1)[-1]
         write_table_page(table, snakemake.output[f"{name}_page"], titles[name], csv_name)
