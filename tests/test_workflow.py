@@ -351,8 +351,9 @@ def chromium() -> str:
 @pytest.mark.slow
 def test_report_renders_in_a_real_browser(tiny, tmp_path):
     """The report in headless Chromium: no JavaScript error, every figure and table of the
-    study listed by its label and displayed, the reproduction table and a table opening in
-    place (no download)."""
+    study listed by its label and displayed, every movie listed by its label with its MP4
+    embedded (the report offers a video as a download, so it is not clicked), the
+    reproduction table and a table opening in place (no download)."""
     from playwright.sync_api import sync_playwright
 
     report = tiny / "results/report.html"
@@ -390,15 +391,17 @@ def test_report_renders_in_a_real_browser(tiny, tmp_path):
                     item = rows.nth(k).locator("td").all_inner_texts()[0]
                     assert not item.endswith((".png", ".html", ".mp4")), (category, item)  # a label
                     kind = kinds[item]
-                    rows.nth(k).locator("a[iconname=eye]").click()
+                    eye = rows.nth(k).locator("a[iconname=eye]")
+                    if kind == "movie":  # Snakemake's report offers a video as a download
+                        assert eye.get_attribute("href").startswith("data:video/mp4;"), item
+                        assert eye.get_attribute("download") == "movie.mp4", item
+                        shown[kind] += 1
+                        continue
+                    eye.click()
                     if kind == "figure":
                         image = page.locator("#app img").first
                         image.wait_for()
                         assert image.evaluate("i => i.complete && i.naturalWidth > 0"), item
-                    elif kind == "movie":
-                        video = page.locator("#app video").first
-                        video.wait_for(state="attached")
-                        assert video.evaluate("v => !!(v.currentSrc || v.querySelector('source'))"), item
                     else:
                         frame = page.frame_locator("iframe").first
                         if kind == "table":
