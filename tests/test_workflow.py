@@ -447,7 +447,7 @@ def test_presets_figure_takes_whatever_has_been_run(tiny, tmp_path):
     # only the study has been run here: one row per definition (gap rule, well rule)
     # the target before --configfile, which takes several values
     snakemake(tiny, "--cores", "1", "results/reproduction/presets_figures.png",
-              "--configfile", TINY)
+              "--configfile", "config/config.yaml")  # the tiny directory's own: TINY's copy
     png = tiny / "results/reproduction/presets_figures.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     log = (tiny / "results/logs/presets_figure.log").read_text()
@@ -457,7 +457,8 @@ def test_presets_figure_takes_whatever_has_been_run(tiny, tmp_path):
     other.mkdir(parents=True)
     for name in ("aggregates.csv", "timeseries.csv"):
         shutil.copy(tiny / "results/tables" / name, other / name)
-    out = snakemake(tiny, "-n", "results/reproduction/presets_figures.png", "--configfile", TINY)
+    out = snakemake(tiny, "-n", "results/reproduction/presets_figures.png",
+                    "--configfile", "config/config.yaml")
     assert "results/presets/brownian/tables/aggregates.csv" in out
     shutil.rmtree(tiny / "results/presets")
 
