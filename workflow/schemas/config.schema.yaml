@@ -235,7 +235,7 @@ properties:
         type: object
         default: {}
         properties:
-          ionic_strength: {description: "ionic strength of the sensitivity runs [mol/L]; with surface_potential normally a grid point", type: number, exclusiveMinimum: 0, maximum: 10, default: 1.0}
+          ionic_strength: {description: "ionic strength of the sensitivity runs [mol/L]; with surface_potential normally a grid point", type: number, exclusiveMinimum: 0, maximum: 5, default: 1.0}
           surface_potential: {description: "surface potential of the sensitivity runs [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
           parameters:
             description: "each {name: <section>.<key> of simulation, values: [...]} is one sweep; [] runs none"
