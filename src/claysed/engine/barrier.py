@@ -101,12 +101,12 @@ def _pair_classes(radius: np.ndarray, psi: np.ndarray):
     return [(a, b, p1, p2) for k, a in enumerate(grid) for b in grid[k:] for p1 in psis for p2 in psis if p1 <= p2]
 
 
-def _slowest_trap(gaps: np.ndarray, energy: np.ndarray, diffusivity: float) -> tuple[float, float, float]:
-    """The slowest-emptying well of the energy profile (U/kT on ``gaps``): (Kramers exit
-    time in s over the lower of its two barriers, that barrier in kT, the higher one in
-    kT); (0, 0, 0) without an interior minimum behind barriers of 1 kT or more.  Kramers: t = 2 pi / (D sqrt(u''_min
-    |u''_max|)) exp(du), curvatures by finite differences on the grid."""
-    slowest = (0.0, 0.0, 0.0)
+def _wells(gaps: np.ndarray, energy: np.ndarray, diffusivity: float) -> list[tuple[float, ...]]:
+    """The wells of the energy profile (U/kT on ``gaps``): interior minima behind barriers
+    of 1 kT or more on both sides, each as (gap in m, Kramers exit time in s over the lower
+    of its two barriers, that barrier in kT, the higher one in kT, U/kT at the bottom).  Kramers: t = 2 pi /
+    (D sqrt(u''_min |u''_max|)) exp(du), curvatures by finite differences on the grid."""
+    wells = []
     curv = np.gradient(np.gradient(energy, gaps), gaps)
     for k in range(1, energy.size - 1):
         if not (energy[k] < energy[k - 1] and energy[k] <= energy[k + 1]):
@@ -117,10 +117,9 @@ def _slowest_trap(gaps: np.ndarray, energy: np.ndarray, diffusivity: float) -> t
             continue
         top = inner if energy[inner] - energy[k] == barriers[0] else outer
         prefactor = 2 * np.pi / (diffusivity * np.sqrt(max(curv[k], 1e-300) * max(abs(curv[top]), 1e-300)))
-        time = prefactor * np.exp(min(barriers[0], 700.0))
-        if time > slowest[0]:
-            slowest = (float(time), float(barriers[0]), float(barriers[1]))
-    return slowest
+        wells.append((float(gaps[k]), float(prefactor * np.exp(min(barriers[0], 700.0))), float(barriers[0]),
+                      float(barriers[1]), float(energy[k])))
+    return wells
 
 
 def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
@@ -131,9 +130,10 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
     resolves the pair force there, and at least 1.25 capture gaps.  A given value is
     checked the same way.  Refused (ConfigError naming the key) when the step cannot
     resolve the forces outside h_q, when the release gap 1.25 h_q reaches the interaction
-    cutoff, or when a well inside the zone (up to the release gap) holds a pair longer
-    than TRAP_FRACTION of the run: the decision is instantaneous, so only the outcome,
-    not the time spent there, would be right (reversible bonds are not implemented)."""
+    cutoff, or when a well in the zone (up to the release gap) holds a pair longer than
+    TRAP_FRACTION of the run and is not the one a trap bond holds (:mod:`traps`: the
+    deepest well below h_q, with bonding on): the decision there is instantaneous, so only
+    the outcome, not the time spent there, would be right."""
     from claysed import constants, forces
     from claysed.errors import ConfigError
 
@@ -165,13 +165,21 @@ def inner_gap(config, radius: np.ndarray, psi: np.ndarray, p) -> float:
         mobility = float(1 / forces.stokes_drag_coefficient(2 * r1, config.physics.viscosity)
                          + 1 / forces.stokes_drag_coefficient(2 * r2, config.physics.viscosity))
         _, energy = _profile(zone, r1, r2, psi1, psi2, 1.0, p)
-        time, low, high = _slowest_trap(zone, energy, kT * mobility)
-        if time > TRAP_FRACTION * nu.duration:
+        slow = [w for w in _wells(zone, energy, kT * mobility) if w[1] > TRAP_FRACTION * nu.duration]
+        # a trap bond holds the deepest well below h_q (numerics.bonding); any other slow well is refused
+        held = [w for w in slow if w[0] < h_q] if nu.bonding else []
+        deepest = min(held, key=lambda w: w[4]) if held else None  # as traps.well_of
+        refused = [w for w in slow if w is not deepest]
+        if refused:
+            gap, time, low, high, _ = refused[0]
             pair = f"{2 * r1 * 1e6:.3g}/{2 * r2 * 1e6:.3g} um pair"
+            where = ("between the inner gap and the release gap" if gap >= h_q else
+                     "inside the inner gap beside a deeper one" if nu.bonding else "inside the inner gap")
             raise ConfigError(
-                f"{key}: a potential well of a {pair} lies inside the inner gap {h_q:.3g} m, behind barriers of "
-                f"{low:.1f} and {high:.1f} kT: a pair there is trapped for ~{time:.2g} s (Kramers), not short "
-                f"against numerics.duration = {nu.duration:g} s, and Brownian mode decides crossings of the inner "
-                "zone at once (reversible bonds for such wells are not implemented yet); use a shorter "
-                "numerics.brownian_time_step (a smaller inner gap) or physics.brownian: false")
+                f"{key}: a potential well of a {pair} at a {gap:.3g} m gap lies {where} ({h_q:.3g} m; release "
+                f"{release:.3g} m), behind barriers of {low:.1f} and {high:.1f} kT: a pair there is trapped for "
+                f"~{time:.2g} s (Kramers), not short against numerics.duration = {nu.duration:g} s, and "
+                "Brownian mode holds only one well per pair by a trap bond, below the inner gap and with "
+                "numerics.bonding; use a shorter numerics.brownian_time_step (a smaller inner gap) or "
+                "physics.brownian: false")
     return float(h_q)

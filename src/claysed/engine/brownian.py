@@ -11,8 +11,9 @@ The normals are Philox draws keyed by (seed, step, cluster label), so a trajecto
 same for any thread count and across checkpoint/resume.  Walls and a hard floor reflect.
 Pair forces act outside the inner gap; a pair that falls inside it is captured into its
 primary minimum or released at the release gap by the splitting probability
-(:mod:`claysed.engine.barrier`).  There is no secondary-bond rule: forces alone hold a pair
-in a secondary well.  docs/engine.md, "Brownian mode", derives the method and its limits.
+(:mod:`claysed.engine.barrier`); a well inside the inner gap holds it by a reversible trap
+bond (:mod:`claysed.engine.traps`).  There is no secondary-bond rule: outside the inner gap
+forces alone hold a pair in a secondary well.  docs/engine.md, "Brownian mode", derives the method and its limits.
 """
 
 from __future__ import annotations
@@ -29,7 +30,9 @@ from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, 
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
 from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, uniforms4
-from claysed.engine.state import C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS
+from claysed.engine.state import (C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS,
+                                  C_TRAP_BONDS, C_TRAP_ESCAPES, C_TRAP_FALLS)
+from claysed.engine.traps import FATE_ESCAPE, FATE_FALL, NO_WELL, add_trap, merge_cores, split, well_of
 from claysed.engine.walls import enforce_walls, external_forces
 
 
@@ -111,9 +114,18 @@ def _capture_probability(b, p, w, i, j):
 
 
 @numba.njit(cache=True)
-def _capture(b, p, i, j, t, counters, fault):
-    """Put the pair in its primary minimum and bond it; FAULT_BORN_PENETRATION if the
-    Born wall cannot hold it."""
+def _well(b, p, w, i, j):
+    """The pair's well inside the inner gap (traps.well_of), computed once per particle pair."""
+    key = i * b.x.size + j
+    if key not in w.traps.wells:
+        w.traps.wells[key] = well_of(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p)
+    return w.traps.wells[key]
+
+
+@numba.njit(cache=True)
+def _capture(b, p, w, i, j, t, counters, fault):
+    """Put the pair in its primary minimum and bond it permanently; FAULT_BORN_PENETRATION
+    if the Born wall cannot hold it."""
     target = primary_minimum_gap(p.capture_gap, b.radius[i], b.radius[j], b.psi[i], b.psi[j], p)
     if target < 0.0:
         record(fault, t, i, j, p.born_gap - p.max_penetration)
@@ -123,7 +135,50 @@ def _capture(b, p, i, j, t, counters, fault):
     counters[C_BARRIER_CAPTURES] += 1
     _mark_bonded(b, i, j, t)
     merge_clusters(b, i, j, p)
+    merge_cores(w.traps, i, j)
     return OK
+
+
+@numba.njit(cache=True)
+def _trap(b, p, w, i, j, t, well, hold, u_fate, counters):
+    """Hold the pair at its well bottom by a trap bond for ``hold`` seconds."""
+    close_to_gap(b, i, j, well[0], p)
+    release = t + hold if hold < 1e300 else np.inf
+    add_trap(w.traps, i, j, release, FATE_FALL if u_fate < well[3] else FATE_ESCAPE)
+    counters[C_TRAP_BONDS] += 1
+    _mark_bonded(b, i, j, t)
+    merge_clusters(b, i, j, p)
+
+
+@numba.njit(cache=True)
+def _escape(b, p, i, j, counter, counters):
+    """The pair reached the release gap first: put it there unless it is further out."""
+    if _gap(b.x, b.y, b.radius, i, j, p) < p.release_gap:
+        close_to_gap(b, i, j, p.release_gap, p)
+    counters[counter] += 1
+
+
+@numba.njit(cache=True)
+def release_traps(b, p, w, t, counters, fault):
+    """Break every trap bond due by time t, in storage order: split its cluster, then the
+    pair falls into its primary minimum or escapes to the release gap (its fate, drawn at
+    the bond's formation).  Returns (status, any bond broken)."""
+    traps, e, broken = w.traps, 0, False
+    while e < traps.count[0]:
+        if traps.release[e] > t:
+            e += 1
+            continue
+        i, j, fate = traps.i[e], traps.j[e], traps.fate[e]
+        split(b, traps, e)  # bond e is gone; the last bond now sits at e
+        broken = True
+        if fate == FATE_FALL:
+            counters[C_TRAP_FALLS] += 1
+            status = _capture(b, p, w, i, j, t, counters, fault)
+            if status != OK:
+                return status, broken
+        else:
+            _escape(b, p, i, j, C_TRAP_ESCAPES, counters)
+    return OK, broken
 
 
 @numba.njit(cache=True)
@@ -147,12 +202,30 @@ def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic)
 
 
 @numba.njit(cache=True)
+def _decide(b, p, w, i, j, t, dt, step, counters, fault):
+    """The fate of a pair that reached the inner gap: held in its well by a trap bond (if
+    the zone holds a well it empties slower than a step), captured, or escaped, with the
+    probabilities of :mod:`claysed.engine.barrier` and :mod:`claysed.engine.traps`.
+    Returns (status, bonded)."""
+    u = uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)
+    well = _well(b, p, w, i, j) if p.bonding else NO_WELL
+    diffusion = p.kT * (w.rig.mobility[i] + w.rig.mobility[j])
+    if well[0] > 0.0 and well[2] > dt * diffusion:
+        if u[0] < well[1]:
+            _trap(b, p, w, i, j, t, well, -well[2] / diffusion * math.log(u[2]), u[3], counters)
+            return OK, True
+    elif u[0] < (_capture_probability(b, p, w, i, j) if p.bonding else 0.0):
+        return _capture(b, p, w, i, j, t, counters, fault), True
+    _escape(b, p, i, j, C_BARRIER_ESCAPES, counters)
+    return OK, False
+
+
+@numba.njit(cache=True)
 def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
     """Every listed pair of two clusters (not both deposited) that reached the inner gap
-    in the step (:func:`_entered`): captured with the splitting probability (bonding
-    mode); else it reached the release gap before the capture gap, and is put there if
-    it ended closer.  Pairs are taken in list order.  Returns (status, any capture)."""
-    captured = False
+    in the step (:func:`_entered`) is decided by :func:`_decide`, in list order.
+    Returns (status, any bond made)."""
+    bonded = False
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, p.inner_gap + p.release_gap,
                        p.box_w, p.periodic)
     for k in near:
@@ -161,17 +234,11 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
             continue
         if not _entered(b.x, b.y, w.xp, w.yp, b.radius, w.rig.mobility, i, j, dt, step, p):
             continue
-        prob = _capture_probability(b, p, w, i, j) if p.bonding else 0.0
-        if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
-            status = _capture(b, p, i, j, t, counters, fault)
-            if status != OK:
-                return status, captured
-            captured = True
-        else:  # it reached the release gap first: put it there unless it is further out
-            if _gap(b.x, b.y, b.radius, i, j, p) < p.release_gap:
-                close_to_gap(b, i, j, p.release_gap, p)
-            counters[C_BARRIER_ESCAPES] += 1
-    return OK, captured
+        status, made = _decide(b, p, w, i, j, t, dt, step, counters, fault)
+        if status != OK:
+            return status, bonded
+        bonded = bonded or made
+    return OK, bonded
 
 
 @numba.njit(cache=True)
@@ -210,6 +277,9 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         steps += 1
         counters[C_STEPS] += 1
         status, captured = barrier_decisions(b, p, w, nl, t, dt, step, counters, fault)
+        if status == OK and w.traps.count[0] > 0:
+            status, broken = release_traps(b, p, w, t, counters, fault)
+            captured = captured or broken
         if status != OK:
             return status, t
         if captured:

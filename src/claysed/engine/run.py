@@ -34,7 +34,7 @@ log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
 BROWNIAN_METHOD = "brownian-rigid-clusters-splitting-probability"
-CHECKPOINT_VERSION = 2  # 2: image_x per frame
+CHECKPOINT_VERSION = 3  # 2: image_x per frame; 3: trap bonds and cores
 # Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
 # a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
 # 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
@@ -103,7 +103,7 @@ def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_tim
     bodies = engine_state.make_bodies(config, state, x, y, label, mobile, bond_time)
     ph = config.physics
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
-    return params, bodies, engine_state.new_work(state.radius.size), debye
+    return params, bodies, engine_state.new_work(label), debye
 
 
 def preflight(config: RunConfig) -> None:
@@ -202,13 +202,17 @@ class _Progress:
             self.bar.close()
 
 
+_TRAP_FIELDS = ("core", "i", "j", "release", "fate", "count")  # traps.Traps arrays a checkpoint carries
+
+
 def _write_checkpoint(path: Path, digest: str, frame: int, t: float, x, y, label, mobile,
-                      xs, ys, ids, dep, counters, bond_time, img) -> None:
+                      xs, ys, ids, dep, counters, bond_time, img, traps) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     with open(tmp, "wb") as handle:
         np.savez(handle, version=CHECKPOINT_VERSION, digest=digest, frame=frame, t=t, x=x, y=y,
                  label=label, mobile=mobile, xs=xs[: frame + 1], ys=ys[: frame + 1], ids=ids[: frame + 1],
-                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1])
+                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1],
+                 **{f"trap_{name}": getattr(traps, name) for name in _TRAP_FIELDS})
     os.replace(tmp, path)
 
 
@@ -275,6 +279,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     first = 0
     digest = config_digest(config)
     checkpoint = Path(checkpoint) if checkpoint is not None else None
+    saved = None
     if resume and checkpoint is not None and checkpoint.exists():
         saved = _read_checkpoint(checkpoint, digest)
         first = int(saved["frame"])
@@ -301,6 +306,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         ys[0], ids[0], dep[0] = y, label, ~mobile[label]
         img[0] = np.floor_divide(x, state.box_width) if periodic else 0
     params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time, thermal_energy_scale)
+    if saved is not None:
+        for name in _TRAP_FIELDS:
+            getattr(work.traps, name)[:] = saved[f"trap_{name}"]
     integrator = brownian.advance if config.physics.brownian else heun.advance
     fault = np.zeros(5)
     bounds = force_chunks(n, threads)
@@ -320,7 +328,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
             bar.update(float(times[k]), f"{clusters} clusters, {int(counters[0])} steps")
             if checkpoint is not None and wallclock.perf_counter() - last_checkpoint > config.numerics.checkpoint_interval:
                 _write_checkpoint(checkpoint, digest, k, float(times[k]), x, y, label, mobile, xs, ys, ids, dep,
-                                  counters, bond_time, img)
+                                  counters, bond_time, img, work.traps)
                 last_checkpoint = wallclock.perf_counter()
     finally:
         bar.close()

@@ -98,9 +98,10 @@ def new_rigid(n: int) -> Rigid:
 # counters (int64 array) accumulated by the integrators
 C_STEPS, C_REBUILDS, C_PRIMARY, C_DEPOSITIONS, C_SECONDARY, C_STIFF_LIMITED, C_DISP_LIMITED = range(7)
 C_CORRECTOR_REJECTED, C_BARRIER_ESCAPES, C_BARRIER_CAPTURES = 7, 8, 9
+C_TRAP_BONDS, C_TRAP_FALLS, C_TRAP_ESCAPES = 10, 11, 12
 COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
                  "steps_stiffness_limited", "steps_displacement_limited", "corrector_rejections",
-                 "barrier_escapes", "barrier_captures")
+                 "barrier_escapes", "barrier_captures", "trap_bonds", "trap_falls", "trap_escapes")
 NUM_COUNTERS = len(COUNTER_NAMES)
 
 # A pair that escapes the inner zone is put at this multiple of the inner gap: far enough
@@ -168,10 +169,16 @@ class Work(NamedTuple):
     yp: np.ndarray
     push: np.ndarray  # float64[4 n], wall overlaps per cluster
     splitting: object  # numba typed Dict int64 -> float64: Brownian capture probability per pair i n + j
+    traps: object  # traps.Traps: Brownian mode's reversible bonds and permanent groups
 
 
-def new_work(n: int) -> Work:
+def new_work(label: np.ndarray) -> Work:
+    """Work space for N = label.size particles whose current clusters (``label``) are all
+    permanently bonded (trap bonds, if any, are restored by the caller)."""
     from numba import typed, types
 
+    from claysed.engine.traps import new_traps
+
+    n = label.size
     splitting = typed.Dict.empty(key_type=types.int64, value_type=types.float64)
-    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n), splitting)
+    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n), splitting, new_traps(label))
