@@ -226,10 +226,12 @@ def test_brownian_refusals_name_the_key():
                        "numerics": {"duration": 0.1, "frame_interval": 0.05, "brownian_inner_gap": 2e-9}})
     with pytest.raises(ConfigError, match="numerics.brownian_inner_gap .* too small for numerics.brownian_time_step"):
         simulate(cfg, progress=False)
-    # a trap inside the inner zone (1 M, 100 mV: secondary wells of the small pairs) is refused
+    # a slow well inside the inner zone (1 M, 100 mV: secondary wells of the small pairs)
+    # without bonding (no trap bond can hold it) is refused
     cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0, "surface_potential": 0.1},
-                       "particles": {"num_particles": 50}, "numerics": {"duration": 1.0, "frame_interval": 0.5}})
-    with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: .* trapped for .*reversible bonds"):
+                       "particles": {"num_particles": 50},
+                       "numerics": {"duration": 1.0, "frame_interval": 0.5, "bonding": False}})
+    with pytest.raises(ConfigError, match=r"numerics.brownian_time_step: a potential well .* trapped for"):
         simulate(cfg, progress=False)
 
 

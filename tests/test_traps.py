@@ -40,49 +40,51 @@ def _config(tmp_path, x, y, duration, frame, **numerics):
 
 
 class _Radial:
-    """The radial problem of the pair by scipy quadrature: g = exp(U/kT)/r, breakpoints
-    on a geometric grid so quad sees the barrier and the well."""
+    """The radial problem of the pair: g = exp(U/kT)/r, P = int r exp(-U/kT), by scipy's
+    composite Simpson rule on 3 x 100,000 geometric nodes split at h_w and h_q (the
+    engine uses the trapezoid rule on 1,600 nodes)."""
 
-    def __init__(self, h_a, h_out):
+    def __init__(self, h_a, h_w, h_q, h_out):
         debye = float(electrolyte.debye_length(STRENGTH))
-        self.u = lambda h: forces.net_energy(h, R, R, PSI, PSI, debye, HAMAKER) / KT
-        grid = np.geomspace(h_a, h_out, 20001)
-        self.umax = float(np.max(self.u(grid)))
-        self.breaks = list(np.geomspace(h_a, h_out, 60))
-        self.h_a, self.h_out = h_a, h_out
+        self.h = np.unique(np.concatenate([np.geomspace(a, b, 100_001) for a, b in ((h_a, h_w), (h_w, h_q), (h_q, h_out))]))
+        self.u = forces.net_energy(self.h, R, R, PSI, PSI, debye, HAMAKER) / KT
+        self.w, self.q = np.searchsorted(self.h, h_w), np.searchsorted(self.h, h_q)
+        self.umax = self.u.max()
+        self.g = np.exp(self.u - self.umax) / (2 * R + self.h)
 
-    def integral(self, fun, a, b):
-        pts = [a] + [x for x in self.breaks if a < x < b] + [b]
-        return sum(integrate.quad(fun, lo, hi, limit=200)[0] for lo, hi in zip(pts[:-1], pts[1:]))
+    def big_g(self, lo, hi):
+        """int g from node lo to node hi (times exp(-umax))."""
+        return integrate.simpson(self.g[lo:hi + 1], x=self.h[lo:hi + 1])
 
-    def g(self, h):
-        return np.exp(self.u(h) - self.umax) / (2 * R + h)
+    def p_visit(self):
+        return self.big_g(self.q, self.h.size - 1) / self.big_g(self.w, self.h.size - 1)
 
-    def exit_time_times_d(self, h_w):
+    def p_fall(self):
+        return self.big_g(self.w, self.h.size - 1) / self.big_g(0, self.h.size - 1)
+
+    def exit_time_times_d(self):
         """Mean first passage from h_w to h_a or h_out (both absorbing) times D:
-        T(x) = int_x^{h_out} g (P - C), P(s) = int_{h_w}^s r e^-U, C = int g P / int g."""
-        uw = self.u(h_w)
-
-        def big_p(s):
-            val = self.integral(lambda h: (2 * R + h) * np.exp(np.minimum(uw - self.u(h), 700)), min(s, h_w), max(s, h_w))
-            return val if s >= h_w else -val
-
-        c = self.integral(lambda s: self.g(s) * big_p(s), self.h_a, self.h_out) / self.integral(self.g, self.h_a, self.h_out)
-        return self.integral(lambda s: self.g(s) * (big_p(s) - c), h_w, self.h_out) * np.exp(self.umax - uw)
+        T(h_w) = int_{h_w}^{h_out} g (P - C), P(s) = int_{h_w}^s r e^-U, C = int g P / int g."""
+        weight = (2 * R + self.h) * np.exp(np.minimum(self.u[self.w] - self.u, 700))
+        w = self.w  # P from h_w outward and inward: no cancellation against the primary side
+        big_p = np.concatenate([-integrate.cumulative_simpson(weight[w::-1], x=-self.h[w::-1], initial=0.0)[::-1],
+                                integrate.cumulative_simpson(weight[w:], x=self.h[w:], initial=0.0)[1:]])
+        c = integrate.simpson(self.g * big_p, x=self.h) / integrate.simpson(self.g, x=self.h)
+        return integrate.simpson((self.g * (big_p - c))[self.w:], x=self.h[self.w:]) * np.exp(self.umax - self.u[self.w])
 
 
 def test_well_quadratures_match_scipy(tmp_path):
     cfg = _config(tmp_path, np.array([10e-6, 12e-6]), np.array([50e-6, 50e-6]), 0.01, 0.005)
     p = engine_state.make_params(cfg, 1e-3, 1e-3, inner_gap=INNER)
     h_w, p_visit, tau_d, p_fall = well_of(R, R, PSI, PSI, p)
-    ref = _Radial(p.capture_gap, p.release_gap)
-    grid = np.geomspace(20e-9, INNER, 4001)
-    assert h_w == pytest.approx(grid[np.argmin(ref.u(grid))], rel=5e-3)  # the node spacing is 0.3 %
-    g_total = ref.integral(ref.g, p.capture_gap, p.release_gap)
-    assert p_visit == pytest.approx(ref.integral(ref.g, INNER, p.release_gap) / ref.integral(ref.g, h_w, p.release_gap),
-                                    rel=1e-3)
-    assert p_fall == pytest.approx(ref.integral(ref.g, h_w, p.release_gap) / g_total, rel=1e-3)
-    assert tau_d == pytest.approx(ref.exit_time_times_d(h_w), rel=1e-3)
+    debye = float(electrolyte.debye_length(STRENGTH))
+    grid = np.geomspace(20e-9, INNER, 40001)
+    bottom = grid[np.argmin(forces.net_energy(grid, R, R, PSI, PSI, debye, HAMAKER))]
+    assert h_w == pytest.approx(bottom, rel=5e-3)  # the engine's node spacing is 0.3 %
+    ref = _Radial(p.capture_gap, h_w, INNER, p.release_gap)
+    assert p_visit == pytest.approx(ref.p_visit(), rel=1e-3)
+    assert p_fall == pytest.approx(ref.p_fall(), rel=1e-3)
+    assert tau_d == pytest.approx(ref.exit_time_times_d(), rel=1e-3)
     # the 1.99 ms of test_brownian's resolved escape (there: to 100 nm, reflecting inside)
     assert tau_d / (2 * KT / (6 * np.pi * MU * R)) == pytest.approx(1.99e-3, rel=0.01)
 
@@ -105,12 +107,12 @@ def test_trap_bonds_hold_pairs_for_the_mean_exit_time(tmp_path):
     trials = c["trap_bonds"] + c["barrier_escapes"]
     p = engine_state.make_params(cfg, 1e-3, 1e-3, inner_gap=INNER)
     h_w = well_of(R, R, PSI, PSI, p)[0]
-    ref = _Radial(p.capture_gap, p.release_gap)
-    p_ref = ref.integral(ref.g, INNER, p.release_gap) / ref.integral(ref.g, h_w, p.release_gap)
+    ref = _Radial(p.capture_gap, h_w, INNER, p.release_gap)
+    p_ref = ref.p_visit()
     sem_p = np.sqrt(p_ref * (1 - p_ref) / trials)
     bonded = traj.aggregate_id[:, ::2] == traj.aggregate_id[:, 1::2]
     bonded_time = bonded[1:].sum() * frame
-    tau_ref = ref.exit_time_times_d(h_w) / (2 * KT / (6 * np.pi * MU * R))
+    tau_ref = ref.exit_time_times_d() / (2 * KT / (6 * np.pi * MU * R))
     tau = bonded_time / c["trap_escapes"]
     sem_tau = tau_ref / np.sqrt(c["trap_escapes"])
     print(f"p_visit engine {c['trap_bonds'] / trials:.4f} ref {p_ref:.4f} sem {sem_p:.4f} ({trials} entries); "
