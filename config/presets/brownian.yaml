@@ -4,18 +4,17 @@
 #   snakemake --cores 2 --configfile config/presets/brownian.yaml  -> results/presets/brownian/
 # What changed from the deterministic model: every cluster diffuses at 298.15 K with its
 # own free-draining drag; the barrier and the primary minimum are crossed by the exact
-# radial splitting probability below an automatic inner gap; no secondary-bond rule (a
-# resolved secondary well holds a pair by its forces alone).
-# The grid is a subset of the paper's: Brownian mode refuses, before any job, conditions
-# with a potential well inside the inner gap that traps a pair for more than 1 % of the run
-# (it would need reversible bonds, not implemented yet): at dt = 1e-5 s that is
-# 0.01 M / 50 mV, every 0.1 M point and 1 M at >= 100 mV.  So the ionic-strength sweep at
-# 50 mV keeps 0.001 and 1 M, and the potential sweep runs at 0.001 M.
+# radial splitting probability below an automatic inner gap; a secondary well inside that
+# gap (0.01-1 M) holds a pair by a reversible trap bond for an exponential time of the
+# exit-time quadrature's mean; no secondary-bond rule (a resolved secondary well holds a
+# pair by its forces alone).
+# The grid is the study's (0.001-1 M at 50 mV; 50, 100 and 250 mV at 1 M), without the
+# sensitivity sweep (18 Brownian runs of 7 s).
 preset: brownian
 preset_note: >-
   Brownian motion on (Euler-Maruyama of rigid clusters, barrier crossed by the radial
-  splitting probability); the paper's forces; grid limited to the conditions the method
-  accepts (0.001 and 1 M at 50 mV; 50-250 mV at 0.001 M).
+  splitting probability, wells inside the inner gap held by reversible trap bonds); the
+  paper's forces; the study's grid at 50, 100 and 250 mV.
 
 simulation:
   physics:
@@ -31,13 +30,12 @@ simulation:
 sweeps:
   mode: paper
   ionic_strength:
-    values: [0.001, 1.0]
+    values: [0.001, 0.01, 0.1, 1.0]
     surface_potential: 0.05
   surface_potential:
     values: [0.05, 0.10, 0.25]
-    ionic_strength: 0.001
-
-figures:
-  figure5:
-    ionic_strength: [0.001, 1.0]
+    ionic_strength: 1.0
+  sensitivity:
+    ionic_strength: 1.0
     surface_potential: 0.05
+    parameters: []
