@@ -29,10 +29,23 @@ from claysed.engine.walls import enforce_walls, external_forces
 _CORRECTOR_SLACK = 1.0 + 1e-9
 # A rejected step is retried with at most this fraction of its dt, so retries end.
 _RETRY_SHRINK = 0.9
+# displacement_limit skips a pair only if its bounds exceed the cap by this factor (a margin
+# far above round-off, so that a skipped pair could never have been the limiting one).
+_CAP_MARGIN = 1.001
 
 
 @numba.njit(cache=True)
-def displacement_limit(b, x, y, nl, vx, vy, p):
+def _fastest(vx, vy):
+    """(squared speed, index) of the fastest particle."""
+    vmax_sq, fastest = 0.0, NO_PARTICLE
+    for i in range(vx.size):
+        if vx[i] * vx[i] + vy[i] * vy[i] > vmax_sq:
+            vmax_sq, fastest = vx[i] * vx[i] + vy[i] * vy[i], i
+    return vmax_sq, fastest
+
+
+@numba.njit(cache=True)
+def displacement_limit(b, x, y, nl, vx, vy, p, dt_cap):
     """Largest dt for which no listed pair closes by more than ``displacement_fraction``
     of its gap (normal approach, plus the second-order closing of a tangential slide
     s, s^2 / 2(r_i + r_j)) and, with bonding (a sticky floor), no mobile particle falls by
@@ -46,8 +59,15 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
     through a deposited one it had not listed (issue 20).  That bound names the fastest
     particle (j = faults.NO_PARTICLE) and that smallest possible gap.
 
+    Only dt below ``dt_cap`` matters to the caller: a pair whose gap exceeds what two
+    particles at the fastest speed close (or slide past) in dt_cap is skipped before its
+    square root.  The result is the same as without the cap whenever it is below dt_cap,
+    and at least dt_cap otherwise.
+
     Returns (dt, i, j, gap) of the limiting pair, j = faults.WALL_FLOOR for the floor."""
     frac, radius, label, start, idx = p.displacement_fraction, b.radius, b.label, nl.start, nl.idx
+    vmax_sq, fastest = _fastest(vx, vy)
+    reach = _CAP_MARGIN * 2.0 * math.sqrt(vmax_sq) * dt_cap  # the most a pair closes or slides in dt_cap
     dt, li, lj, lgap = np.inf, NO_PARTICLE, NO_PARTICLE, np.inf
     for i in range(y.size):
         for t in range(start[i], start[i + 1]):
@@ -56,25 +76,24 @@ def displacement_limit(b, x, y, nl, vx, vy, p):
                 continue
             dx = min_image(x[j] - x[i], p.box_w, p.periodic)
             dy = y[j] - y[i]
+            rsum = radius[i] + radius[j]
+            if dx * dx + dy * dy > (rsum + max(reach / frac, reach * reach / (2.0 * frac * rsum))) ** 2:
+                continue  # both of its bounds exceed dt_cap (never true for an infinite cap)
             dist = math.sqrt(dx * dx + dy * dy)
-            g = max(dist - radius[i] - radius[j], 0.0)
+            g = max(dist - radius[i] - radius[j], 0.0)  # rounded as before the cap (not dist - rsum)
             ux, uy = dx / dist, dy / dist
             dvx, dvy = vx[j] - vx[i], vy[j] - vy[i]
             closing = -(dvx * ux + dvy * uy)
             tx, ty = dvx + closing * ux, dvy + closing * uy
             slide = math.sqrt(tx * tx + ty * ty)
             bound = min(frac * g / closing if closing > 0.0 else np.inf,
-                        math.sqrt(2.0 * frac * g * (radius[i] + radius[j])) / slide if slide > 0.0 else np.inf)
+                        math.sqrt(2.0 * frac * g * rsum) / slide if slide > 0.0 else np.inf)
             if bound < dt:
                 dt, li, lj, lgap = bound, i, j, g
         if p.bonding and b.mobile[label[i]] and vy[i] < 0.0:
             g = max(y[i] - radius[i], 0.0)
             if frac * g / (-vy[i]) < dt:
                 dt, li, lj, lgap = frac * g / (-vy[i]), i, WALL_FLOOR, g
-    vmax_sq, fastest = 0.0, NO_PARTICLE
-    for i in range(y.size):
-        if vx[i] * vx[i] + vy[i] * vy[i] > vmax_sq:
-            vmax_sq, fastest = vx[i] * vx[i] + vy[i] * vy[i], i
     if vmax_sq > 0.0 and y.size > 1:  # a lone particle has no pair to miss
         unlisted = p.cutoff + p.skin - 2.0 * math.sqrt(max_displacement_sq(x, y, nl.x_ref, nl.y_ref))
         bound = frac * unlisted / (2.0 * math.sqrt(vmax_sq))
@@ -91,7 +110,7 @@ def choose_step(b, p, nl, r, rate, closest, t, t_end, counters, fault):
     the floor), or for the stiffness bound the closest pair ``closest`` = (i, j, gap)."""
     dt = min(p.dt_max, t_end - t)
     dt_stiff = p.stiffness_factor / rate if rate > 0.0 else np.inf
-    dt_disp, di, dj, dgap = displacement_limit(b, b.x, b.y, nl, r.vx, r.vy, p)
+    dt_disp, di, dj, dgap = displacement_limit(b, b.x, b.y, nl, r.vx, r.vy, p, min(dt, dt_stiff))
     if dt_stiff < dt and dt_stiff <= dt_disp:
         counters[C_STIFF_LIMITED] += 1
         dt = dt_stiff
@@ -145,7 +164,7 @@ def heun_step(b, p, w, nl, dt, singletons, bounds):
     cluster_velocities(b, xp, yp, q, singletons)
     _average_rates(b, r, q)
     member_velocities(b, b.x, b.y, r, q.cfx, q.cfy, q.ctq, q.vx, q.vy, singletons)
-    dt_corrector, ci, cj, cgap = displacement_limit(b, b.x, b.y, nl, q.vx, q.vy, p)
+    dt_corrector, ci, cj, cgap = displacement_limit(b, b.x, b.y, nl, q.vx, q.vy, p, dt * _CORRECTOR_SLACK)
     if dt > dt_corrector * _CORRECTOR_SLACK:
         return dt_corrector, ci, cj, cgap
     _accept_rates(b, r, q)
