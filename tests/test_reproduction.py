@@ -367,23 +367,22 @@ def test_the_presets_exist():
 
 
 def _check_brownian_grid(config):
-    """The brownian preset runs the paper's grid points that Brownian mode accepts, and
-    leaves out exactly those it refuses (a trap inside the inner gap): checked here by the
-    engine's own preflight at seed 1, so the subset is the method's limit, not a choice."""
+    """Brownian mode accepts every point of the paper's grid (trap bonds hold the wells
+    inside the inner gap), checked by the engine's own preflight at seed 1; the brownian
+    preset runs all four ionic strengths and 50, 100 and 250 mV of the potential sweep
+    (150 and 200 mV are left out by choice, to keep it at 18 runs)."""
     from claysed.engine.run import preflight
 
     paper = {"mode": "paper", "ionic_strength": {"values": [0.001, 0.01, 0.1, 1.0], "surface_potential": 0.05},
              "surface_potential": {"values": [0.05, 0.1, 0.15, 0.2, 0.25], "ionic_strength": 1.0}}
     kept = set(grid(config["sweeps"]))
-    for ionic, potential in sorted(set(grid(paper)) | kept):
+    assert kept <= set(grid(paper))
+    assert {(i, 0.05) for i in (0.001, 0.01, 0.1, 1.0)} | {(1.0, 0.1), (1.0, 0.25)} <= kept
+    for ionic, potential in sorted(grid(paper)):
         raw = copy.deepcopy(config["simulation"])
         raw["physics"].update(ionic_strength=ionic, surface_potential=potential)
         raw["seed"] = 1
-        if (ionic, potential) in kept:
-            preflight(load_config(raw))
-        else:
-            with pytest.raises(ConfigError, match="trapped for"):
-                preflight(load_config(raw))
+        preflight(load_config(raw))
 
 
 @pytest.mark.parametrize("path", PRESETS, ids=lambda p: p.stem)
