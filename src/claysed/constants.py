@@ -27,3 +27,12 @@ WATER_DENSITY = 997.0  # kg/m^3
 KAOLINITE_DENSITY = 2650.0  # kg/m^3
 # Hamaker constant of kaolinite-water-kaolinite, Lu et al. (2008) Table I.
 KAOLINITE_HAMAKER = 3.1e-20  # J
+# Kaolinite-water-kaolinite Hamaker constant fitted to the aggregation kinetics of
+# kaolinite KGa-2 (< 0.2 um, pH 9.5, NaCl; fast rate and critical coagulation concentration
+# 0.085 M): (4.7 +/- 0.2)e-20 J, Berka M. & Rice J.A. (2004), Langmuir 20:6142.
+KAOLINITE_HAMAKER_BERKA_RICE = 4.7e-20  # J
+# Named values accepted by physics.hamaker_constant (claysed.forces.hamaker_constant_value).
+HAMAKER_CONSTANTS = {
+    "lu2008": KAOLINITE_HAMAKER,
+    "berka_rice_2004": KAOLINITE_HAMAKER_BERKA_RICE,
+}

@@ -46,7 +46,7 @@ properties:
       van_der_waals_model:
         description: van der Waals law
         type: string
-        enum: [hamaker, paper_eq2, none]
+        enum: [hamaker, retarded, paper_eq2, none]
         default: hamaker
       born_gap:
         description: gap below which the Born wall acts [m]
@@ -147,7 +147,7 @@ properties:
         properties:
           ionic_strength: {description: "ionic strength of a 1:1 salt [mol/L]", type: number, exclusiveMinimum: 0, maximum: 5, default: 0.1}
           surface_potential: {description: "surface potential [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
-          hamaker_constant: {description: "Hamaker constant [J]", type: number, minimum: 0, maximum: 1.0e-18, default: 3.1e-20}
+          hamaker_constant: {description: "Hamaker constant [J], or a named sourced value (claysed.constants.HAMAKER_CONSTANTS)", type: [number, string], minimum: 0, maximum: 1.0e-18, pattern: "^(lu2008|berka_rice_2004)$", default: 3.1e-20}
           temperature: {description: "temperature [K]", type: number, minimum: 273.15, maximum: 373.15, default: 298.15}
           relative_permittivity: {description: "relative permittivity of water [1]", type: number, minimum: 1, maximum: 200, default: 78.36}
           viscosity: {description: "dynamic viscosity of water [Pa s]", type: number, minimum: 1.0e-5, maximum: 1, default: 8.9e-4}
@@ -155,7 +155,7 @@ properties:
           solid_density: {description: "density of kaolinite [kg m-3]", type: number, minimum: 500, maximum: 10000, default: 2650.0}
           gravity: {description: "gravitational acceleration [m s-2]", type: number, minimum: 0, maximum: 1000, default: 9.80665}
           double_layer_model: {description: "double-layer law", type: string, enum: [hhf, paper_eq1, lsa, none], default: hhf}
-          van_der_waals_model: {description: "van der Waals law", type: string, enum: [hamaker, paper_eq2, none], default: hamaker}
+          van_der_waals_model: {description: "van der Waals law", type: string, enum: [hamaker, retarded, paper_eq2, none], default: hamaker}
           born_gap: {description: "gap below which the Born wall acts [m]", type: number, exclusiveMinimum: 0, maximum: 1.0e-8, default: 6.0e-10}
           born_stiffness: {description: "Born wall stiffness [N m-1]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 100.0}
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}

@@ -29,7 +29,8 @@ from claysed.errors import ConfigError
 class Physics:
     ionic_strength: float = 0.1  # mol/L, 1:1 electrolyte
     surface_potential: float = 0.05  # V
-    hamaker_constant: float = constants.KAOLINITE_HAMAKER  # J
+    # J; or a name of constants.HAMAKER_CONSTANTS (lu2008, berka_rice_2004), read as its value
+    hamaker_constant: float = constants.KAOLINITE_HAMAKER
     temperature: float = constants.TEMPERATURE  # K
     relative_permittivity: float = constants.WATER_RELATIVE_PERMITTIVITY  # 1
     viscosity: float = constants.WATER_VISCOSITY  # Pa s
@@ -37,7 +38,7 @@ class Physics:
     solid_density: float = constants.KAOLINITE_DENSITY  # kg/m^3
     gravity: float = constants.STANDARD_GRAVITY  # m/s^2
     double_layer_model: str = "hhf"  # hhf | paper_eq1 | lsa | none
-    van_der_waals_model: str = "hamaker"  # hamaker | paper_eq2 | none
+    van_der_waals_model: str = "hamaker"  # hamaker | retarded | paper_eq2 | none
     born_gap: float = forces.BORN_GAP  # m, range of the Born wall (paper: 6 Angstrom)
     born_stiffness: float = forces.BORN_STIFFNESS  # N/m, justified in docs/physics.md
     # Multiplies the double-layer prefactor only (not kappa). 1 is physics; the
@@ -157,7 +158,7 @@ _RANGES: dict[str, tuple[float, float, bool]] = {
 
 _CHOICES: dict[str, tuple[str, ...]] = {
     "physics.double_layer_model": ("hhf", "paper_eq1", "lsa", "none"),
-    "physics.van_der_waals_model": ("hamaker", "paper_eq2", "none"),
+    "physics.van_der_waals_model": ("hamaker", "retarded", "paper_eq2", "none"),
     "particles.diameter_distribution": ("uniform", "loguniform"),
     "particles.placement": ("jittered_lattice", "lattice", "random"),
     "domain.side_boundary": ("periodic", "wall"),
@@ -250,6 +251,8 @@ def _check_section(name: str, cls: type, raw: Any) -> Any:
             if value not in _CHOICES[full]:
                 raise ConfigError(f"{full} = {value!r} is not one of {', '.join(_CHOICES[full])}")
         elif full in _RANGES:
+            if full == "physics.hamaker_constant":  # a named, sourced value (constants.py)
+                value = forces.hamaker_constant_value(value, full)
             value = _check_float(full, value)
         elif key in ("bonding", "brownian"):
             if not isinstance(value, bool):

@@ -17,8 +17,9 @@ double layer           ``"hhf"`` (default) constant potential, Hogg, Healy & Fue
                        Wiese & Healy 1970); ``"lsa"`` linear superposition with
                        tanh-renormalised potentials (Gregory 1975); ``"none"``
 van der Waals          ``"hamaker"`` (default) exact Hamaker (1937) sphere-sphere law
-                       (Eq. 2 corrected); ``"paper_eq2"`` Eq. 2 as printed (misprinted,
-                       comparison only, no energy); ``"none"``
+                       (Eq. 2 corrected); ``"retarded"`` the same with the retardation
+                       factor of Gregory (1981); ``"paper_eq2"`` Eq. 2 as printed
+                       (misprinted, comparison only, no energy); ``"none"``
 =====================  ============================================================
 
 See docs/physics.md for the equations, their sources and the paper's misprints.
@@ -37,6 +38,7 @@ __all__ = [
     "BORN_STIFFNESS",
     "DOUBLE_LAYER_MODELS",
     "VAN_DER_WAALS_MODELS",
+    "hamaker_constant_value",
     "model_code",
     "double_layer_force",
     "double_layer_energy",
@@ -70,10 +72,25 @@ DOUBLE_LAYER_MODELS: dict[str, int] = {
 }
 VAN_DER_WAALS_MODELS: dict[str, int] = {
     "hamaker": kernels.VDW_HAMAKER,
+    "retarded": kernels.VDW_RETARDED,
     "paper_eq2": kernels.VDW_PAPER_EQ2,
     "none": kernels.VDW_NONE,
 }
 _MODELS = {"double_layer": DOUBLE_LAYER_MODELS, "van_der_waals": VAN_DER_WAALS_MODELS}
+
+
+def hamaker_constant_value(value, key="hamaker_constant"):
+    """A Hamaker constant (J) given as a number or as a name of
+    :data:`claysed.constants.HAMAKER_CONSTANTS` (``"lu2008"``: 3.1e-20 J, Table I of the
+    paper; ``"berka_rice_2004"``: 4.7e-20 J, fitted to kaolinite KGa-2 aggregation).
+    A number is returned as it is (its range is checked where it is used); an unknown
+    name raises ConfigError naming ``key``."""
+    if isinstance(value, str):
+        if value not in constants.HAMAKER_CONSTANTS:
+            raise ConfigError(f"{key} = {value!r} is neither a number [J] nor one of the named values "
+                              f"{', '.join(sorted(constants.HAMAKER_CONSTANTS))}")
+        return constants.HAMAKER_CONSTANTS[value]
+    return value
 
 
 def model_code(kind: str, name: str) -> int:
@@ -84,7 +101,7 @@ def model_code(kind: str, name: str) -> int:
     kind : {"double_layer", "van_der_waals"}
     name : str
         ``"hhf"``, ``"paper_eq1"``, ``"lsa"``, ``"none"`` for the double layer;
-        ``"hamaker"``, ``"paper_eq2"``, ``"none"`` for van der Waals.
+        ``"hamaker"``, ``"retarded"``, ``"paper_eq2"``, ``"none"`` for van der Waals.
 
     Returns
     -------
@@ -261,20 +278,25 @@ _VDW_DOC = """
         Particle radii r1, r2 (m), > 0.
     hamaker_constant : array_like
         Hamaker constant A of particle-water-particle (J), >= 0; Table I: 3.1e-20 J.
-    model : {"hamaker", "paper_eq2", "none"}
-        ``"hamaker"``: exact Hamaker (1937) sphere-sphere law; ``"paper_eq2"``: Lu et al.
+    model : {"hamaker", "retarded", "paper_eq2", "none"}
+        ``"hamaker"``: exact Hamaker (1937) sphere-sphere law; ``"retarded"``: that law's
+        energy times the retardation factor g(s) = 1 - s ln(1 + 1/s), s = 5.32 d / 100 nm,
+        of Gregory (1981), J. Colloid Interface Sci. 83:138, which is Gregory's retarded
+        sphere-sphere form -(A a / 6d) g(s) for d << r1, r2; ``"paper_eq2"``: Lu et al.
         (2008) Eq. 2 as printed, which misprints (d + 2 r1)(d + 2 r2) as (d + r1)(d + r2)
         (comparison only); ``"none"``: zero.
 """
 
 
 def van_der_waals_force(gap, radius1, radius2, hamaker_constant, model="hamaker"):
-    """Non-retarded van der Waals force between two spheres (N, negative = attractive).
+    """Van der Waals force between two spheres (N, negative = attractive).
 
-    ``"hamaker"``: F = -(32/3) A r1^3 r2^3 (r1 + r2 + d) / (u^2 v^2), with
+    ``"hamaker"`` (non-retarded): F = -(32/3) A r1^3 r2^3 (r1 + r2 + d) / (u^2 v^2), with
     u = d (d + 2 r1 + 2 r2), v = (d + 2 r1)(d + 2 r2); this is -dU/dd of the Hamaker (1937)
     energy and equals Lu et al. (2008) Eq. 2 once its misprint is corrected.  Tends to the
     Derjaguin limit -A a / (6 d^2) at small gaps and to -(32/3) A r1^3 r2^3 / d^7 at large.
+    ``"retarded"``: F = F_H g(s) + U_H (b / lambda) [ln(1 + 1/s) - 1/(1 + s)], the exact
+    -dU/dd of U = U_H g(s); for d << r1, r2 it is Gregory's -(A a / 6 d^2) / (1 + s).
     """
     code = model_code("van_der_waals", model)
     value = kernels.vdw_force_ufunc(
@@ -293,6 +315,8 @@ def van_der_waals_energy(gap, radius1, radius2, hamaker_constant, model="hamaker
     U = -(A/6) [2 r1 r2/u + 2 r1 r2/v + ln(u/v)], u = d (d + 2 r1 + 2 r2),
     v = (d + 2 r1)(d + 2 r2); evaluated through z = 2 r1 r2 / u as
     -(A/6) [z + z/(1 + 2z) - ln(1 + 2z)], with a series in z at large gaps.
+    ``"retarded"``: that energy times Gregory's (1981) g(s) = 1 - s ln(1 + 1/s),
+    s = 5.32 d / (100 nm) (a series in 1/s for s > 10).
     ``"paper_eq2"`` is a force law without an energy: raises ConfigError.
     """
     if model == "paper_eq2":

@@ -54,6 +54,17 @@ Equations (see docs/physics.md for derivations and sources), with ``x = exp(-kap
 * the paper's Eq. 2 as printed (misprint: ``(d + r1)(d + r2)`` for ``(d + 2 r1)(d + 2 r2)``),
   for comparison only; it has no energy.
 
+* retarded van der Waals: the exact Hamaker energy times the retardation factor of Gregory
+  (1981), J. Colloid Interface Sci. 83:138, with ``s = b d / lambda``, b = 5.32,
+  lambda = 100 nm::
+
+      g(s) = 1 - s ln(1 + 1/s),   U = U_Hamaker(d) g(s)
+      F = F_Hamaker(d) g(s) + U_Hamaker(d) (b / lambda) [ln(1 + 1/s) - 1/(1 + s)]
+
+  For d << r this is Gregory's sphere-sphere form U = -(A a / 6d) g(s),
+  F = -(A a / 6d^2) / (1 + s); far away it decays as d^-7 (Casimir-Polder), never exceeding
+  the unretarded law (docs/physics.md, "Retarded van der Waals").
+
 * Born wall: ``F = k (d0 - d)`` for ``d < d0``, ``U = k (d0 - d)^2 / 2``.
 """
 
@@ -72,6 +83,15 @@ DL_LSA = 3
 VDW_NONE = 0
 VDW_HAMAKER = 1
 VDW_PAPER_EQ2 = 2
+VDW_RETARDED = 3
+
+#: Gregory (1981) retardation: characteristic wavelength lambda (m) and constant b (1).
+RETARDATION_WAVELENGTH = 1e-7
+RETARDATION_B = 5.32
+# Above this s = b d / lambda the retardation factor and its derivative are summed as
+# series in 1/s (their closed forms cancel like 1/s); 1/s < 0.1 makes 18 terms enough.
+_RETARDED_SERIES_S = 10.0
+_RETARDED_SERIES_TERMS = 18
 
 #: Smallest gap (m) the double-layer and van der Waals laws are evaluated at.
 GAP_FLOOR = 1e-11
@@ -147,13 +167,66 @@ def double_layer_energy(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_
 
 
 @numba.njit(cache=True)
+def _hamaker_force(d, r1, r2, hamaker):
+    """Exact Hamaker (1937) sphere-sphere force (N, < 0) at gap d > 0."""
+    u = d * (d + 2.0 * r1 + 2.0 * r2)
+    v = (d + 2.0 * r1) * (d + 2.0 * r2)
+    return -(32.0 / 3.0) * hamaker * (r1 * r2) ** 3 * (r1 + r2 + d) / (u * u * v * v)
+
+
+@numba.njit(cache=True)
+def _hamaker_energy(d, r1, r2, hamaker):
+    """Exact Hamaker (1937) sphere-sphere energy (J, < 0) at gap d > 0."""
+    z = 2.0 * r1 * r2 / (d * (d + 2.0 * r1 + 2.0 * r2))
+    if z < _HAMAKER_SERIES_Z:
+        # z + z/(1+2z) - ln(1+2z) = sum_{n>=3} (-1)^(n-1) 2^(n-1) (n-2)/n z^n
+        bracket = 0.0
+        for n in range(_HAMAKER_SERIES_TERMS + 2, 2, -1):
+            c = (n - 2.0) / n * 2.0 ** (n - 1) * (1.0 if n % 2 == 1 else -1.0)
+            bracket = (bracket + c) * z
+        bracket *= z * z
+    else:
+        bracket = z + z / (1.0 + 2.0 * z) - math.log1p(2.0 * z)
+    return -hamaker / 6.0 * bracket
+
+
+@numba.njit(cache=True)
+def retardation_factor(d):
+    """Gregory (1981) factor g(s) = 1 - s ln(1 + 1/s), s = b d / lambda (1; 1 at d = 0)."""
+    s = RETARDATION_B * d / RETARDATION_WAVELENGTH
+    if s > _RETARDED_SERIES_S:  # g = sum_{n>=1} (-1)^(n+1) / ((n+1) s^n)
+        t = 1.0 / s
+        total = 0.0
+        for n in range(_RETARDED_SERIES_TERMS, 0, -1):
+            total = (total + (1.0 if n % 2 == 1 else -1.0) / (n + 1.0)) * t
+        return total
+    return 1.0 - s * math.log1p(1.0 / s)
+
+
+@numba.njit(cache=True)
+def _retardation_slope(d):
+    """-dg/dd (1/m) of :func:`retardation_factor`: (b/lambda) [ln(1 + 1/s) - 1/(1 + s)]."""
+    s = RETARDATION_B * d / RETARDATION_WAVELENGTH
+    if s > _RETARDED_SERIES_S:  # q = sum_{k>=2} (-1)^k (k - 1)/k s^-k
+        t = 1.0 / s
+        total = 0.0
+        for k in range(_RETARDED_SERIES_TERMS + 1, 1, -1):
+            total = (total + (1.0 if k % 2 == 0 else -1.0) * (k - 1.0) / k) * t
+        q = total * t
+    else:
+        q = math.log1p(1.0 / s) - 1.0 / (1.0 + s)
+    return RETARDATION_B / RETARDATION_WAVELENGTH * q
+
+
+@numba.njit(cache=True)
 def van_der_waals_force(model, gap, r1, r2, hamaker):
     """Van der Waals force (N, negative = attractive) of law ``model`` at surface gap ``gap``."""
     d = max(gap, GAP_FLOOR)
     if model == VDW_HAMAKER:
-        u = d * (d + 2.0 * r1 + 2.0 * r2)
-        v = (d + 2.0 * r1) * (d + 2.0 * r2)
-        return -(32.0 / 3.0) * hamaker * (r1 * r2) ** 3 * (r1 + r2 + d) / (u * u * v * v)
+        return _hamaker_force(d, r1, r2, hamaker)
+    if model == VDW_RETARDED:
+        return (_hamaker_force(d, r1, r2, hamaker) * retardation_factor(d)
+                + _hamaker_energy(d, r1, r2, hamaker) * _retardation_slope(d))
     if model == VDW_PAPER_EQ2:
         # Lu et al. (2008) Eq. 2 exactly as printed, with -1/u + 1/w written as (u - w)/(u w)
         u = d * (d + 2.0 * r1 + 2.0 * r2)
@@ -170,17 +243,9 @@ def van_der_waals_energy(model, gap, r1, r2, hamaker):
     """Van der Waals energy (J, zero at infinity); nan for ``VDW_PAPER_EQ2`` (it has none)."""
     d = max(gap, GAP_FLOOR)
     if model == VDW_HAMAKER:
-        z = 2.0 * r1 * r2 / (d * (d + 2.0 * r1 + 2.0 * r2))
-        if z < _HAMAKER_SERIES_Z:
-            # z + z/(1+2z) - ln(1+2z) = sum_{n>=3} (-1)^(n-1) 2^(n-1) (n-2)/n z^n
-            bracket = 0.0
-            for n in range(_HAMAKER_SERIES_TERMS + 2, 2, -1):
-                c = (n - 2.0) / n * 2.0 ** (n - 1) * (1.0 if n % 2 == 1 else -1.0)
-                bracket = (bracket + c) * z
-            bracket *= z * z
-        else:
-            bracket = z + z / (1.0 + 2.0 * z) - math.log1p(2.0 * z)
-        return -hamaker / 6.0 * bracket
+        return _hamaker_energy(d, r1, r2, hamaker)
+    if model == VDW_RETARDED:
+        return _hamaker_energy(d, r1, r2, hamaker) * retardation_factor(d)
     if model == VDW_PAPER_EQ2:
         return math.nan
     return 0.0
