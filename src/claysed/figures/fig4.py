@@ -38,6 +38,12 @@ NET_NAMES = {
     "lsa": "net, LSA (linear superposition)",
     "hhf": "net (HHF)",
 }
+VAN_DER_WAALS_NAMES = {
+    "hamaker": "van der Waals (Hamaker)",
+    "retarded": "van der Waals (retarded, Gregory 1981)",
+    "paper_eq2": "van der Waals (printed Eq. 2)",
+    "none": "no van der Waals",
+}
 DOUBLE_LAYER_NAMES = {
     "hhf": "HHF constant potential",
     "paper_eq1": "printed Eq. 1, constant charge",
@@ -75,14 +81,16 @@ def paper_figure(table, shape):
     cases = list(dict.fromkeys(table["case"]))
     fig, axes = plt.subplots(1, len(cases), figsize=(6.5 * len(cases), 5.4), squeeze=False,
                              layout="constrained")
+    vdw_model = table["van_der_waals_model"].iloc[0] if "van_der_waals_model" in table else "hamaker"
+    names = {**COMPONENT_NAMES, "van_der_waals": VAN_DER_WAALS_NAMES.get(vdw_model, vdw_model)}
     for ax, case in zip(axes[0], cases):
         block = table[table["case"] == case].copy()
         block["gap_display"] = block["gap"] * display_factor("gap")
         block["force_display"] = block["force"] * display_factor("force")
         main = block[block["double_layer_model"] == "hhf"].copy()
-        main["name"] = main["component"].map(COMPONENT_NAMES)
+        main["name"] = main["component"].map(names)
         sns.lineplot(data=main, x="gap_display", y="force_display", hue="name",
-                     hue_order=[COMPONENT_NAMES[c] for c in COMPONENT_ORDER], ax=ax,
+                     hue_order=[names[c] for c in COMPONENT_ORDER], ax=ax,
                      linewidth=1.6, legend=ax is axes[0, 0])
         others = block[(block["component"] == "net")
                        & (block["double_layer_model"] != "hhf")].copy()
@@ -156,6 +164,8 @@ def study_figure(curves):
     grid.set_titles(template="D = {row_name} µm, I = {col_name} mol/L")
     grid.set_axis_labels(label("gap"), RATIO_LABEL)
     laws = ", ".join(DOUBLE_LAYER_NAMES.get(m, m) for m in data["double_layer_model"].unique())
+    if "van_der_waals_model" in data:
+        laws += ", " + ", ".join(VAN_DER_WAALS_NAMES.get(m, m) for m in data["van_der_waals_model"].unique())
     hamaker = ", ".join(f"{a:.2g}" for a in data["hamaker_constant"].unique())
     sentences = [
         f"Study grid ({laws}, A = {hamaker} J). Dashed red (+1): repulsion equal to the "
