@@ -14,6 +14,7 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/study_common.smk"
 include: "workflow/rules/forces.smk"
+include: "workflow/rules/stability.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
@@ -35,6 +36,8 @@ rule all:
         f"{RESULTS}/figures/figure4_study_barriers.png",
         f"{RESULTS}/forces/born_penetration.csv",
         f"{RESULTS}/forces/critical_potentials.csv",
+        # the stability map and the CCC (issue 16)
+        STABILITY_OUTPUTS,
         f"{RESULTS}/figures/figure5.png",
         f"{RESULTS}/figures/figure6.png",
         f"{RESULTS}/figures/figure7.png",

@@ -68,6 +68,25 @@ force_study:
     born_stiffness: [50.0, 100.0, 200.0]
     hamaker_constant: [2.2e-20, 3.1e-20]
 
+# The stability map and the critical coagulation concentration (issue 16; docs/physics.md,
+# "Stability ratio and CCC"): the Fuchs stability ratio W, with and without the Honig
+# lubrication factor, over force_study.grid's ionic strengths x surface potentials, and the
+# CCC (the ionic strength where the pair's barrier vanishes) against potential beside the
+# classical closed form, all from the force laws of `simulation.physics` below.  A few
+# seconds.  Outputs: tables/stability_*.csv, figures/stability_map.png, figures/ccc.png.
+stability:
+  # Radius pairs [m]: two 1 um particles, and a 1 um with a 0.05 um one (the size range's
+  # ends; docs/physics.md).
+  radius_pairs: [[5.0e-7, 5.0e-7], [5.0e-7, 2.5e-8]]
+  # Surface potentials [V] at which the CCC is solved.
+  ccc_potentials: [0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25]
+  # The CCC [mol/L] the model is fitted to by its surface potential: kaolinite KGa-2 in
+  # NaCl at pH 9.5, 0.085 +/- 0.005 M (Berka & Rice 2004, Langmuir 20:6142).
+  target_ccc: 0.085
+  # Hamaker constants [J] at which that potential is solved, besides the simulation's own:
+  # the paper's Table I value and Berka & Rice's fit to kaolinite aggregation kinetics.
+  hamaker_constants: [3.1e-20, 4.7e-20]
+
 # ---------------------------------------------------------------------------------------
 # The aggregation study (issue 6): simulations over the sweeps below, analysis, Figures 5-7
 # and the maximum-density figure.  Outputs: results/runs/, results/tables/, results/figures/.

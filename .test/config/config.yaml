@@ -19,6 +19,12 @@ force_study:
     born_stiffness: [100.0]
     hamaker_constant: [3.1e-20]
 
+# one radius pair, two potentials for the CCC, no extra Hamaker constant: a few seconds
+stability:
+  radius_pairs: [[5.0e-7, 2.5e-8]]
+  ccc_potentials: [0.03, 0.05]
+  hamaker_constants: []
+
 simulation:
   particles:
     num_particles: 40

@@ -31,6 +31,8 @@ QUANTITIES: dict[str, tuple[str, str, str, float]] = {
     "aggregate_density": ("kg m-3", "aggregate bulk density (solid + pore water)", "g/cm³", 1e-3),
     "settling_velocity": ("m s-1", "settling velocity", "µm/s", 1e6),
     "area_fraction": ("1", "solid area fraction of the discs", "1", 1.0),
+    "log10_stability_ratio": ("1", "log10 of the Fuchs stability ratio W", "1", 1.0),
+    "critical_coagulation_concentration": ("mol/L", "critical coagulation concentration", "mol/L", 1.0),
 }
 
 

@@ -133,6 +133,37 @@ properties:
             default: [2.2e-20, 3.1e-20]
         additionalProperties: false
     additionalProperties: false
+  stability:
+    description: >-
+      The stability map and CCC (workflow/rules/stability.smk; docs/physics.md "Stability
+      ratio and CCC"), from the simulation's force laws on the force_study grid.
+    type: object
+    default: {}
+    properties:
+      radius_pairs:
+        description: radius pairs [m] of the map and the CCC
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}}
+        default: [[5.0e-7, 5.0e-7], [5.0e-7, 2.5e-8]]
+      ccc_potentials:
+        description: surface potentials [V] at which the CCC is solved
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: [0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25]
+      target_ccc:
+        description: CCC [mol/L] the model is fitted to by the surface potential (Berka & Rice 2004, KGa-2, NaCl, pH 9.5)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5
+        default: 0.085
+      hamaker_constants:
+        description: Hamaker constants [J] at which the potential for target_ccc is solved, besides the simulation's
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-18}
+        default: [3.1e-20, 4.7e-20]
+    additionalProperties: false
   simulation:
     description: >-
       Defaults of every engine parameter (claysed.engine.load_config, docs/engine.md); each
