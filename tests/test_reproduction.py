@@ -403,11 +403,17 @@ def test_preset_loads_and_validates_at_every_grid_point(path):
             run = load_config(raw)
             assert run.physics.ionic_strength == ionic
     physics = load_config(config["simulation"]).physics
+    sim = config["simulation"]
+    assert (sim["particles"]["diameter_min"], sim["particles"]["diameter_max"]) == (5e-8, 1e-6)
+    if path.stem == "physical":  # issue 16: physically standard forces, not the paper's
+        assert (physics.double_layer_model, physics.van_der_waals_model, physics.brownian) == ("lsa", "retarded", True)
+        assert physics.hamaker_constant == 4.7e-20  # Berka & Rice (2004), by name
+        assert config["force_study"]["van_der_waals_model"] == "retarded"
+        _check_brownian_grid(config)
+        return
     literal = {"hamaker_constant": 3.1e-20}
     for key, value in literal.items():
         assert getattr(physics, key) == value
-    sim = config["simulation"]
-    assert (sim["particles"]["diameter_min"], sim["particles"]["diameter_max"]) == (5e-8, 1e-6)
     if path.stem == "brownian":
         _check_brownian_grid(config)
         return
