@@ -20,8 +20,9 @@ force_study:
 
   # Force laws.  double_layer_model: "hhf" (constant potential, what the paper cites),
   # "paper_eq1" (Eq. 1 as printed = constant charge), "lsa" (better above ~50 mV), "none".
-  # van_der_waals_model: "hamaker" (exact; Eq. 2 corrected) or "paper_eq2" (misprinted,
-  # comparison only), "none"; used by the Figure 4 table and the study tables.
+  # van_der_waals_model: "hamaker" (exact; Eq. 2 corrected), "retarded" (the exact law with
+  # Gregory's 1981 retardation factor, lambda = 100 nm; docs/physics.md) or "paper_eq2"
+  # (misprinted, comparison only), "none"; used by the Figure 4 table and the study tables.
   double_layer_model: hhf
   van_der_waals_model: hamaker
 
@@ -103,7 +104,9 @@ simulation:
     # are used only if a sweep leaves them out (never, with the default sweeps).
     ionic_strength: 0.1
     surface_potential: 0.05
-    # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.
+    # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.  Or a name, read
+    # as its sourced value: lu2008 (3.1e-20 J, Table I) or berka_rice_2004 (4.7e-20 J, fitted
+    # to kaolinite KGa-2 aggregation kinetics by Berka & Rice 2004; docs/physics.md).
     hamaker_constant: 3.1e-20
     # Water at 25 degC: temperature [K], relative permittivity [1], viscosity [Pa s],
     # density [kg/m^3].  Change together if you model another temperature.
@@ -115,7 +118,8 @@ simulation:
     solid_density: 2650.0
     gravity: 9.80665
     # Force laws, as in force_study above: "hhf" is the constant-potential law the paper
-    # cites; "paper_eq1" is Eq. 1 as printed; "lsa" is better above ~50 mV.
+    # cites; "paper_eq1" is Eq. 1 as printed; "lsa" is better above ~50 mV.  van der Waals:
+    # "hamaker" (unretarded), "retarded" (Gregory 1981: 0.63 of it at 10 nm, 0.13 at 100 nm).
     double_layer_model: hhf
     van_der_waals_model: hamaker
     # Born wall range [m] (the paper's 6 Angstrom) and stiffness [N/m] (100 N/m keeps the

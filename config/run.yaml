@@ -16,7 +16,9 @@ physics:
   # surface potential [V] (the paper: 50-250 mV; 50 mV is 0.05).
   ionic_strength: 0.1
   surface_potential: 0.05
-  # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.
+  # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.  A name is read
+  # as its sourced value: lu2008 (3.1e-20, Table I) or berka_rice_2004 (4.7e-20, fitted to
+  # kaolinite aggregation kinetics; docs/physics.md).
   hamaker_constant: 3.1e-20
   # Water at 25 degC: temperature [K], relative permittivity [1], viscosity [Pa s],
   # density [kg/m^3].  Change together if you model another temperature.
@@ -29,7 +31,8 @@ physics:
   gravity: 9.80665
   # Force laws: double layer "hhf" (constant potential, the law the paper cites),
   # "paper_eq1" (Eq. 1 as printed), "lsa" (better above ~50 mV) or "none"; van der Waals
-  # "hamaker" (exact; Eq. 2 corrected), "paper_eq2" (as printed) or "none".
+  # "hamaker" (exact; Eq. 2 corrected), "retarded" (exact with Gregory's 1981 retardation),
+  # "paper_eq2" (as printed) or "none".
   double_layer_model: hhf
   van_der_waals_model: hamaker
   # Born wall range [m] (the paper's 6 Angstrom) and stiffness [N/m] (docs/physics.md).

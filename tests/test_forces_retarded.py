@@ -129,3 +129,22 @@ def test_named_hamaker_constants():
         load_config({"physics": {"hamaker_constant": "kaolin"}})
     with pytest.raises(ConfigError, match="physics.hamaker_constant"):
         load_config({"physics": {"hamaker_constant": 1e-10}})
+
+
+def test_forces_cli_and_figure4_table_accept_the_retarded_model(tmp_path):
+    import pandas as pd
+
+    from claysed import forcecurves
+    from claysed.cli import main
+
+    out = tmp_path / "curve.csv"
+    assert main(["forces", "--van-der-waals-model", "retarded", "--gap-min", "1e-9", "--gap-max", "1e-6",
+                 "--num", "7", "-o", str(out)]) == 0
+    table = pd.read_csv(out, comment="#")
+    gaps = table["gap [m]"].to_numpy()
+    expected = forces.van_der_waals_force(gaps, 0.5e-6, 0.5e-6, A, "retarded")
+    assert table["van_der_waals_force [N]"].to_numpy() == pytest.approx(expected, rel=1e-9)
+    fig4 = forcecurves.figure4_table(1e-6, 5e-9, 0.05, A, gaps, van_der_waals_model="retarded")
+    vdw = fig4[(fig4["component"] == "van_der_waals") & (fig4["double_layer_model"] == "hhf")]
+    assert vdw["force"].to_numpy() == pytest.approx(expected, rel=1e-12)
+    assert set(fig4["van_der_waals_model"]) == {"retarded"}

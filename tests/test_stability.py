@@ -100,3 +100,25 @@ def test_potential_for_ccc_inverts_the_ccc():
     psi = st.potential_for_ccc(st.BERKA_RICE_CCC, 0.5e-6, 25e-9, physics)
     assert 0.01 < psi < 0.2
     assert st.critical_coagulation_concentration(0.5e-6, 25e-9, psi, physics) == pytest.approx(0.085, rel=1e-5)
+
+
+def test_figures_draw_the_tables():
+    import matplotlib.pyplot as plt
+
+    from claysed.figures import stability as figures
+
+    physics = _physics()
+    pairs = [(0.5e-6, 25e-9)]
+    table = st.stability_map(physics, [0.01, 1.0], [0.05, 0.1], pairs)
+    assert len(table) == 8 and set(table["lubrication"]) == {False, True}
+    fig = figures.map_figure(table)
+    texts = [t.get_text() for ax in fig.axes for t in ax.texts]
+    assert f"{table['log10_stability_ratio'].iloc[0]:.3g}" in texts  # the cells show the table's values
+    assert "no aggregate definition" in fig._suptitle.get_text()
+    plt.close(fig)
+    ccc = st.ccc_table(physics, [0.03, 0.05], pairs)
+    potentials = st.potential_table(physics, [physics.hamaker_constant], pairs)
+    fig = figures.ccc_figure(ccc, potentials, st.BERKA_RICE_CCC)
+    ax = fig.axes[0]
+    assert ax.get_yscale() == "log" and "critical coagulation concentration" in ax.get_ylabel()
+    plt.close(fig)
