@@ -20,7 +20,8 @@ smaller by the factor (a1 + a2)/r_c (0.99880 for 0.5/0.5 µm, 0.9772 for 0.5/0.0
 **Quadrature.**  In t = ln h the integrand is β e^{U/kT} h / r².  The barrier
 U_b = max U over h >= h_c is found on a log grid and refined; the integral is written as
 e^{U_b/kT} times an integral of e^{(U - U_b)/kT} <= 1 (so barriers of 10⁴ kT do not
-overflow: the result is log10 W), split at the barrier.  Each part is a composite 8-point
+overflow: the result is log10 W), split at the barrier and at the cut-off (where U, zero
+beyond it, has a kink).  Each part is a composite 8-point
 Gauss-Legendre rule on panels in t, graded towards the barrier (panel width starting at a
 fraction of the barrier's width in t and growing geometrically); the panel count is doubled
 until log10 W changes by less than ``tolerance`` (1e-9 by default).  Beyond the cut-off U = 0
@@ -191,19 +192,18 @@ def stability_ratio(r1, r2, psi1, psi2, physics: PairPhysics, lubrication: bool 
     h_c = physics.born_gap
     b = barrier(r1, r2, psi1, psi2, physics)
     t_c, t_far = math.log(h_c), math.log(_FAR_FACTOR * (r1 + r2))
-    if math.isfinite(b.gap):
+    t_cut = math.log(physics.interaction_cutoff)  # U has a kink there: a panel edge
+    if math.isfinite(b.gap):  # graded from the barrier both ways, then on beyond the cut-off
         t_b, first = math.log(b.gap), 0.05 * b.width
-    else:  # no barrier (U < 0 inside the cut-off): one part, uniform panels
-        t_b, first = t_far, math.inf
+        parts = [(t_b, t_c, first), (t_b, t_cut, first), (t_cut, t_far, 0.05)]
+    else:  # no barrier (U < 0 inside the cut-off): uniform panels on each side of the cut-off
+        parts = [(t_cut, t_c, math.inf), (t_cut, t_far, math.inf)]
     r_end = r1 + r2 + math.exp(t_far)
     tail = math.exp(-b.height) / r_end  # ∫ beyond: U = 0, β = 1 (to 2e-6), 1/r_end
 
     def total(panels):
-        inner = _integral(_graded_edges(t_b, t_c, first, panels), r1, r2, psi1, psi2, physics,
-                          b.height, lubrication)
-        outer = _integral(_graded_edges(t_b, t_far, first, panels), r1, r2, psi1, psi2, physics,
-                          b.height, lubrication)
-        return inner + outer + tail
+        return tail + sum(_integral(_graded_edges(t0, t1, first, panels), r1, r2, psi1, psi2, physics,
+                                    b.height, lubrication) for t0, t1, first in parts if t1 != t0)
 
     panels, previous = 64, total(32)
     while True:
