@@ -26,7 +26,7 @@ Gauss-Legendre rule on panels in t, graded towards the barrier (panel width star
 fraction of the barrier's width in t and growing geometrically); the panel count is doubled
 until log10 W changes by less than ``tolerance`` (1e-9 by default).  Beyond the cut-off U = 0
 and the integral runs on to 10⁶ (a1 + a2), whose remainder 1/r is added in closed form
-(β - 1 < 2e-6 there).  Checked against scipy.integrate.quad in r and mpmath
+(β - 1 < 2e-6 there).  Checked against scipy.integrate.quad in r
 (tests/reference/make_stability_reference.py).
 
 **Critical coagulation concentration (CCC).**  The ionic strength at which the barrier
@@ -47,9 +47,10 @@ U = 0 and dU/dh = 0 give κh = 1 and κ = 384 π ε (kT/ze)² γ² / (e A) (e = 
 independent of the sphere size: the Schulze-Hardy law c ∝ γ⁴/(z⁶ A²), → 1/z⁶ at high
 potential.  For flat plates, U = (64 n kT γ²/κ) e^{-κD} - A/(12π D²) per area, the same two
 conditions give κD = 2 and a CCC 16/e² = 2.17 times larger (the form Israelachvili 2011,
-ch. 14, and Hunter 2001 give); the sphere form is the one the model should approach.  docs/physics.md says where the model agrees with it and why it
-differs (HHF does not saturate at high potential, the exact Hamaker law and retardation
-weaken the attraction, and the Born gap bounds the contact).
+ch. 14, and Hunter 2001 give); the sphere form is the one the model should approach.
+docs/physics.md says where the model agrees with it and why it differs (HHF does not
+saturate at high potential, the exact Hamaker law and retardation weaken the attraction,
+and the Born gap bounds the contact).
 """
 
 from __future__ import annotations
