@@ -49,7 +49,7 @@ def minus_integral_of_force(d, r1, r2, psi1, psi2, p):
 @pytest.mark.parametrize("dl,vdw,scale", [
     ("hhf", "hamaker", 1.0), ("paper_eq1", "hamaker", 1.0), ("lsa", "hamaker", 1.0),
     ("hhf", "hamaker", 1 / 78.36), ("hhf", "paper_eq2", 1.0), ("none", "paper_eq2", 1.0),
-    ("hhf", "none", 1.0),
+    ("hhf", "none", 1.0), ("lsa", "retarded", 1.0),
 ])
 def test_energy_is_minus_integral_of_the_engine_force(dl, vdw, scale):
     p = physics(dl, vdw, scale, ionic=0.01)
