@@ -86,7 +86,9 @@ FORCE_JOBS = {"force_figure4_table": 1, "force_study_tables": 1, "force_born_che
 STUDY_SINGLETONS = {"combine": 1, "figure5": 1, "figure6": 1, "figure7": 1,
                     "max_density_figure": 1, "reproduction": 1, "all": 1,
                     "combine_contacts": 1, "combine_source": 1, "density_figure_source": 3,
-                    "sensitivity_table": 1, "sensitivity_figure": 1}
+                    "sensitivity_table": 1, "sensitivity_figure": 1,
+                    # the stability map and CCC (issue 16), from the simulation's force laws
+                    "stability": 1}
 
 
 @pytest.fixture(scope="module")
@@ -471,7 +473,9 @@ def test_tiny_study_is_complete(tiny):
 FIGURE_JOBS = {"figure4_paper": 1, "figure4_study": 1, "figure5": 1, "figure6": 1,
                "figure7": 1, "max_density_figure": 1,
                # the well rule's Figures 6, 7, max density; a time series per grid point
-               "density_figure_source": 3, "timeseries_figure": 2, "sensitivity_figure": 1}
+               "density_figure_source": 3, "timeseries_figure": 2, "sensitivity_figure": 1,
+               # the stability rule draws its two figures beside its tables
+               "stability": 1}
 
 
 @pytest.mark.slow
@@ -531,6 +535,7 @@ def test_physical_parameter_reruns_every_simulation(tiny):
     jobs = planned_jobs(tiny, "--configfile", str(cfg))
     assert jobs["simulate"] == jobs["analyse"] == 2
     assert not set(jobs) & set(FORCE_JOBS)  # the force study has its own parameters
+    assert jobs["stability"] == 1  # the stability map follows the simulation's force laws
 
 
 @pytest.mark.slow

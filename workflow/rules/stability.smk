@@ -2,9 +2,15 @@
 # the force-study grid, the CCC against potential beside the closed form, and the potential
 # that puts the CCC at stability.target_ccc, all from the simulation's own force laws
 # (claysed.analysis.stability; docs/physics.md "Stability ratio and CCC").
+# the force laws of the runs (any grid point's validated config, less the grid's own values)
 STABILITY_RUN_CONFIG = RUN_CONFIGS[(POINTS[0], SEEDS[0])]
+STABILITY_PHYSICS = {
+    k: v
+    for k, v in STABILITY_RUN_CONFIG["physics"].items()
+    if k not in ("ionic_strength", "surface_potential")
+}
 STABILITY_HAMAKER = sorted(
-    {float(STABILITY_RUN_CONFIG["physics"]["hamaker_constant"])}
+    {float(STABILITY_PHYSICS["hamaker_constant"])}
     | {float(a) for a in config["stability"]["hamaker_constants"]}
 )
 STABILITY_OUTPUTS = [
@@ -60,8 +66,9 @@ rule stability:
     conda:
         "../envs/claysed.yaml"
     params:
-        run_config=STABILITY_RUN_CONFIG,
-        stability=config["stability"],
+        physics=STABILITY_PHYSICS,
+        interaction_cutoff=STABILITY_RUN_CONFIG["numerics"]["interaction_cutoff"],
+        stability=_sorted_plain(config["stability"]),
         ionic_strengths=FORCE_STUDY["grid"]["ionic_strength"],
         surface_potentials=FORCE_STUDY["grid"]["surface_potential"],
         hamaker_constants=STABILITY_HAMAKER,

@@ -4,13 +4,12 @@ import logging
 
 from claysed.analysis import stability
 from claysed.analysis.io import write_table_page, write_text_atomic
-from claysed.engine import load_config
 from claysed.figures import stability as figures
 from claysed.figures.style import save
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
 p, out = snakemake.params, snakemake.output
-physics = stability.pair_physics(load_config(p.run_config))
+physics = stability.physics_of(p.physics, p.interaction_cutoff)
 pairs = [tuple(pair) for pair in p.stability["radius_pairs"]]
 tables = {
     "map": stability.stability_map(physics, p.ionic_strengths, p.surface_potentials, pairs),

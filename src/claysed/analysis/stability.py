@@ -55,6 +55,7 @@ and the Born gap bounds the contact).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -78,16 +79,27 @@ _honig = np.vectorize(honig_beta, otypes=[float])
 def pair_physics(config, ionic_strength: float | None = None) -> PairPhysics:
     """The force laws of a validated RunConfig as a PairPhysics, at its own ionic strength
     or at ``ionic_strength`` (mol/L)."""
-    ph = config.physics
-    strength = ph.ionic_strength if ionic_strength is None else ionic_strength
+    physics = dataclasses.asdict(config.physics)
+    if ionic_strength is not None:
+        physics["ionic_strength"] = ionic_strength
+    return physics_of(physics, config.numerics.interaction_cutoff)
+
+
+def physics_of(physics: dict, interaction_cutoff: float) -> PairPhysics:
+    """A PairPhysics from the ``physics`` section of a validated run config (a mapping, as
+    ``RunConfig.to_dict()`` gives it; Hamaker constant as a number) and the cut-off (m).
+    Without ``ionic_strength`` the Debye length is that of 0.1 M (every function here that
+    sweeps ionic strength sets its own)."""
+    strength = physics.get("ionic_strength", 0.1)
     return PairPhysics(
-        double_layer_model=ph.double_layer_model, van_der_waals_model=ph.van_der_waals_model,
-        hamaker_constant=float(ph.hamaker_constant), born_gap=ph.born_gap,
-        born_stiffness=ph.born_stiffness, temperature=ph.temperature,
-        relative_permittivity=ph.relative_permittivity,
-        double_layer_prefactor_scale=ph.double_layer_prefactor_scale,
-        debye_length=float(electrolyte.debye_length(strength, ph.temperature, ph.relative_permittivity)),
-        interaction_cutoff=config.numerics.interaction_cutoff,
+        double_layer_model=physics["double_layer_model"], van_der_waals_model=physics["van_der_waals_model"],
+        hamaker_constant=float(physics["hamaker_constant"]), born_gap=float(physics["born_gap"]),
+        born_stiffness=float(physics["born_stiffness"]), temperature=float(physics["temperature"]),
+        relative_permittivity=float(physics["relative_permittivity"]),
+        double_layer_prefactor_scale=float(physics["double_layer_prefactor_scale"]),
+        debye_length=float(electrolyte.debye_length(strength, physics["temperature"],
+                                                    physics["relative_permittivity"])),
+        interaction_cutoff=float(interaction_cutoff),
     )
 
 
