@@ -409,7 +409,9 @@ def test_preset_loads_and_validates_at_every_grid_point(path):
         assert (physics.double_layer_model, physics.van_der_waals_model, physics.brownian) == ("lsa", "retarded", True)
         assert physics.hamaker_constant == 4.7e-20  # Berka & Rice (2004), by name
         assert config["force_study"]["van_der_waals_model"] == "retarded"
-        _check_brownian_grid(config)
+        assert sorted(config["sweeps"]["ionic_strength"]["values"]) == [0.001, 0.01, 0.1, 1.0]
+        assert sorted(config["sweeps"]["surface_potential"]["values"]) == [0.05, 0.1, 0.15, 0.2, 0.25]
+        _check_brownian_grid(config)  # every point accepted by the engine's preflight
         return
     literal = {"hamaker_constant": 3.1e-20}
     for key, value in literal.items():

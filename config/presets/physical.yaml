@@ -11,13 +11,10 @@
 # Pair lubrication (Honig factor) and cluster hydrodynamics beyond free draining are added
 # to this preset by the hydrodynamics work (issue 16, part B) when it is merged; their keys
 # are not set here.
-# Grid: the paper's sweeps, less the points Brownian mode refuses before any job (a well
-# inside the barrier's inner zone that traps a pair for more than 1 % of the run needs
-# reversible bonds, not implemented yet; docs/engine.md).  With these forces at
-# dt = 1e-5 s, on the 2026-12-15 main, it refuses 0.1 M at 50 mV and 1 M at 150, 200 and
-# 250 mV (checked by tests/test_reproduction.py with the engine's own preflight).  So the
-# ionic-strength sweep at 50 mV keeps 0.001, 0.01 and 1 M, and the potential sweep at 1 M
-# keeps 50 and 100 mV.  Restore the paper's sweeps once that limit is lifted.
+# Grid: the paper's two sweeps (8 points x 3 seeds = 24 Brownian runs of 7 s), without the
+# sensitivity sweep.  Brownian mode's preflight accepts every point with these forces
+# (wells inside the inner gap are held by its reversible trap bonds; checked by
+# tests/test_reproduction.py).
 preset: physical
 preset_note: >-
   Physically standard forces: LSA double layer, retarded van der Waals (Gregory 1981),
@@ -49,8 +46,12 @@ simulation:
 sweeps:
   mode: paper
   ionic_strength:
-    values: [0.001, 0.01, 1.0]
+    values: [0.001, 0.01, 0.1, 1.0]
     surface_potential: 0.05
   surface_potential:
-    values: [0.05, 0.10]
+    values: [0.05, 0.10, 0.15, 0.20, 0.25]
     ionic_strength: 1.0
+  sensitivity:
+    ionic_strength: 1.0
+    surface_potential: 0.05
+    parameters: []
