@@ -20,8 +20,9 @@ force_study:
 
   # Force laws.  double_layer_model: "hhf" (constant potential, what the paper cites),
   # "paper_eq1" (Eq. 1 as printed = constant charge), "lsa" (better above ~50 mV), "none".
-  # van_der_waals_model: "hamaker" (exact; Eq. 2 corrected) or "paper_eq2" (misprinted,
-  # comparison only), "none"; used by the Figure 4 table and the study tables.
+  # van_der_waals_model: "hamaker" (exact; Eq. 2 corrected), "retarded" (the exact law with
+  # Gregory's 1981 retardation factor, lambda = 100 nm; docs/physics.md) or "paper_eq2"
+  # (misprinted, comparison only), "none"; used by the Figure 4 table and the study tables.
   double_layer_model: hhf
   van_der_waals_model: hamaker
 
@@ -68,6 +69,25 @@ force_study:
     born_stiffness: [50.0, 100.0, 200.0]
     hamaker_constant: [2.2e-20, 3.1e-20]
 
+# The stability map and the critical coagulation concentration (issue 16; docs/physics.md,
+# "Stability ratio and CCC"): the Fuchs stability ratio W, with and without the Honig
+# lubrication factor, over force_study.grid's ionic strengths x surface potentials, and the
+# CCC (the ionic strength where the pair's barrier vanishes) against potential beside the
+# classical closed form, all from the force laws of `simulation.physics` below.  A few
+# seconds.  Outputs: tables/stability_*.csv, figures/stability_map.png, figures/ccc.png.
+stability:
+  # Radius pairs [m]: two 1 um particles, and a 1 um with a 0.05 um one (the size range's
+  # ends; docs/physics.md).
+  radius_pairs: [[5.0e-7, 5.0e-7], [5.0e-7, 2.5e-8]]
+  # Surface potentials [V] at which the CCC is solved.
+  ccc_potentials: [0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25]
+  # The CCC [mol/L] the model is fitted to by its surface potential: kaolinite KGa-2 in
+  # NaCl at pH 9.5, 0.085 +/- 0.005 M (Berka & Rice 2004, Langmuir 20:6142).
+  target_ccc: 0.085
+  # Hamaker constants [J] at which that potential is solved, besides the simulation's own:
+  # the paper's Table I value and Berka & Rice's fit to kaolinite aggregation kinetics.
+  hamaker_constants: [3.1e-20, 4.7e-20]
+
 # ---------------------------------------------------------------------------------------
 # The aggregation study (issue 6): simulations over the sweeps below, analysis, Figures 5-7
 # and the maximum-density figure.  Outputs: results/runs/, results/tables/, results/figures/.
@@ -84,7 +104,9 @@ simulation:
     # are used only if a sweep leaves them out (never, with the default sweeps).
     ionic_strength: 0.1
     surface_potential: 0.05
-    # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.
+    # Kaolinite-water-kaolinite Hamaker constant [J]; Table I of the paper.  Or a name, read
+    # as its sourced value: lu2008 (3.1e-20 J, Table I) or berka_rice_2004 (4.7e-20 J, fitted
+    # to kaolinite KGa-2 aggregation kinetics by Berka & Rice 2004; docs/physics.md).
     hamaker_constant: 3.1e-20
     # Water at 25 degC: temperature [K], relative permittivity [1], viscosity [Pa s],
     # density [kg/m^3].  Change together if you model another temperature.
@@ -96,7 +118,8 @@ simulation:
     solid_density: 2650.0
     gravity: 9.80665
     # Force laws, as in force_study above: "hhf" is the constant-potential law the paper
-    # cites; "paper_eq1" is Eq. 1 as printed; "lsa" is better above ~50 mV.
+    # cites; "paper_eq1" is Eq. 1 as printed; "lsa" is better above ~50 mV.  van der Waals:
+    # "hamaker" (unretarded), "retarded" (Gregory 1981: 0.63 of it at 10 nm, 0.13 at 100 nm).
     double_layer_model: hhf
     van_der_waals_model: hamaker
     # Born wall range [m] (the paper's 6 Angstrom) and stiffness [N/m] (100 N/m keeps the

@@ -46,7 +46,7 @@ properties:
       van_der_waals_model:
         description: van der Waals law
         type: string
-        enum: [hamaker, paper_eq2, none]
+        enum: [hamaker, retarded, paper_eq2, none]
         default: hamaker
       born_gap:
         description: gap below which the Born wall acts [m]
@@ -133,6 +133,37 @@ properties:
             default: [2.2e-20, 3.1e-20]
         additionalProperties: false
     additionalProperties: false
+  stability:
+    description: >-
+      The stability map and CCC (workflow/rules/stability.smk; docs/physics.md "Stability
+      ratio and CCC"), from the simulation's force laws on the force_study grid.
+    type: object
+    default: {}
+    properties:
+      radius_pairs:
+        description: radius pairs [m] of the map and the CCC
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}}
+        default: [[5.0e-7, 5.0e-7], [5.0e-7, 2.5e-8]]
+      ccc_potentials:
+        description: surface potentials [V] at which the CCC is solved
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: [0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25]
+      target_ccc:
+        description: CCC [mol/L] the model is fitted to by the surface potential (Berka & Rice 2004, KGa-2, NaCl, pH 9.5)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5
+        default: 0.085
+      hamaker_constants:
+        description: Hamaker constants [J] at which the potential for target_ccc is solved, besides the simulation's
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-18}
+        default: [3.1e-20, 4.7e-20]
+    additionalProperties: false
   simulation:
     description: >-
       Defaults of every engine parameter (claysed.engine.load_config, docs/engine.md); each
@@ -147,7 +178,7 @@ properties:
         properties:
           ionic_strength: {description: "ionic strength of a 1:1 salt [mol/L]", type: number, exclusiveMinimum: 0, maximum: 5, default: 0.1}
           surface_potential: {description: "surface potential [V]", type: number, minimum: -1, maximum: 1, default: 0.05}
-          hamaker_constant: {description: "Hamaker constant [J]", type: number, minimum: 0, maximum: 1.0e-18, default: 3.1e-20}
+          hamaker_constant: {description: "Hamaker constant [J], or a named sourced value (claysed.constants.HAMAKER_CONSTANTS)", type: [number, string], minimum: 0, maximum: 1.0e-18, pattern: "^(lu2008|berka_rice_2004)$", default: 3.1e-20}
           temperature: {description: "temperature [K]", type: number, minimum: 273.15, maximum: 373.15, default: 298.15}
           relative_permittivity: {description: "relative permittivity of water [1]", type: number, minimum: 1, maximum: 200, default: 78.36}
           viscosity: {description: "dynamic viscosity of water [Pa s]", type: number, minimum: 1.0e-5, maximum: 1, default: 8.9e-4}
@@ -155,7 +186,7 @@ properties:
           solid_density: {description: "density of kaolinite [kg m-3]", type: number, minimum: 500, maximum: 10000, default: 2650.0}
           gravity: {description: "gravitational acceleration [m s-2]", type: number, minimum: 0, maximum: 1000, default: 9.80665}
           double_layer_model: {description: "double-layer law", type: string, enum: [hhf, paper_eq1, lsa, none], default: hhf}
-          van_der_waals_model: {description: "van der Waals law", type: string, enum: [hamaker, paper_eq2, none], default: hamaker}
+          van_der_waals_model: {description: "van der Waals law", type: string, enum: [hamaker, retarded, paper_eq2, none], default: hamaker}
           born_gap: {description: "gap below which the Born wall acts [m]", type: number, exclusiveMinimum: 0, maximum: 1.0e-8, default: 6.0e-10}
           born_stiffness: {description: "Born wall stiffness [N m-1]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 100.0}
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}
