@@ -109,6 +109,9 @@ simulation:
     double_layer_prefactor_scale: 1.0
     # Brownian motion (docs/engine.md, "Brownian mode"); false is the paper's model.
     brownian: false
+    # Brownian mode: a pair reaching the inner gap bonds with the barrier's splitting
+    # probability (splitting), or always (contact: diffusion-limited aggregation).
+    sticking: splitting
   particles:
     # 700 particles as in the paper.  Fewer run faster but give fewer aggregates per run.
     num_particles: 700
@@ -133,7 +136,7 @@ simulation:
     aspect_ratio: 2.0
     box_width: null
     box_height: null
-    # Side walls: periodic | wall.  Top: open | wall.
+    # Side walls: periodic | wall.  Top: open | wall | periodic (y wraps: no floor, Brownian mode only).
     side_boundary: periodic
     top_boundary: open
   numerics:
@@ -174,6 +177,9 @@ simulation:
     # primary minimum are crossed by splitting probabilities (null: automatic).
     brownian_time_step: 1.0e-5
     brownian_inner_gap: null
+    # Brownian mode: the rms step [m] of the most mobile cluster, the step then growing as
+    # small clusters are absorbed, at most brownian_time_step (null: fixed step).
+    brownian_displacement: null
 
 # The grid of conditions.  mode "paper": the paper's two one-parameter sweeps below (a
 # point in both is run once).  mode "cross": every ionic strength with every potential.

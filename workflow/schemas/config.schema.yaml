@@ -160,6 +160,7 @@ properties:
           born_stiffness: {description: "Born wall stiffness [N m-1]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 100.0}
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}
           brownian: {description: "Brownian motion of every mobile cluster at the temperature (docs/engine.md)", type: boolean, default: false}
+          sticking: {description: "Brownian mode: a pair at the inner gap bonds by the splitting probability, or always (contact: diffusion-limited)", type: string, enum: [splitting, contact], default: splitting}
         additionalProperties: false
       particles:
         type: object
@@ -182,7 +183,7 @@ properties:
           box_width: {description: "box width [m]; with box_height overrides area_fraction", type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null}
           box_height: {description: "box height [m]", type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null}
           side_boundary: {description: "side boundaries", type: string, enum: [periodic, wall], default: periodic}
-          top_boundary: {description: "top boundary", type: string, enum: [open, wall], default: open}
+          top_boundary: {description: "top boundary", type: string, enum: [open, wall, periodic], default: open}
         additionalProperties: false
       numerics:
         type: object
@@ -204,6 +205,7 @@ properties:
           bonding: {description: "bonds and deposition on (false: diagnostic only)", type: boolean, default: true}
           brownian_time_step: {description: "fixed Euler-Maruyama step in Brownian mode [s]", type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-5}
           brownian_inner_gap: {description: "gap below which Brownian mode resolves the barrier by splitting probabilities [m]; null = automatic", type: [number, "null"], exclusiveMinimum: 0, maximum: 1.0e-6, default: null}
+          brownian_displacement: {description: "Brownian mode: rms step of the most mobile cluster [m], the step at most brownian_time_step; null = fixed step", type: [number, "null"], exclusiveMinimum: 0, maximum: 1.0e-5, default: null}
         additionalProperties: false
     additionalProperties: false
   sweeps:

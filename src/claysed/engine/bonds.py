@@ -121,7 +121,7 @@ def deposit(b, p, counters):
     """Stop every mobile cluster with a member within capture_gap of the floor (bonding
     mode only).  Returns True if any cluster deposited."""
     deposited = False
-    if not p.bonding:
+    if not p.bonding or p.periodic_y:  # periodic in y: no floor
         return deposited
     for i in range(b.x.size):
         if b.mobile[b.label[i]] and b.y[i] - b.radius[i] < p.capture_gap:

@@ -74,7 +74,7 @@ def brownian_move(b, p, w, dt, step, singletons):
 @numba.njit(cache=True)
 def _gap(x, y, radius, i, j, p):
     dx = min_image(x[j] - x[i], p.box_w, p.periodic)
-    dy = y[j] - y[i]
+    dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
     return math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j]
 
 
@@ -127,7 +127,7 @@ def _capture(b, p, i, j, t, counters, fault):
 
 
 @numba.njit(cache=True)
-def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic):
+def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y):
     """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
     ends below ``reach``: the only pairs that may have reached the inner gap (one pass
     over plain arrays; the decisions then look at these few)."""
@@ -139,7 +139,7 @@ def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic)
             if label[i] == label[j] or not (mobile[label[i]] or mobile[label[j]]):
                 continue
             dx = min_image(x[j] - x[i], box_w, periodic)
-            dy = y[j] - y[i]
+            dy = min_image(y[j] - y[i], box_h, periodic_y)
             if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
                 out[count] = t
                 count += 1
@@ -154,14 +154,17 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
     it ended closer.  Pairs are taken in list order.  Returns (status, any capture)."""
     captured = False
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, p.inner_gap + p.release_gap,
-                       p.box_w, p.periodic)
+                       p.box_w, p.periodic, p.box_h, p.periodic_y)
     for k in near:
         i, j = pair_of(nl.start, nl.idx, k)
         if b.label[i] == b.label[j]:  # merged by an earlier decision of this step
             continue
         if not _entered(b.x, b.y, w.xp, w.yp, b.radius, w.rig.mobility, i, j, dt, step, p):
             continue
-        prob = _capture_probability(b, p, w, i, j) if p.bonding else 0.0
+        if not p.bonding:
+            prob = 0.0
+        else:  # physics.sticking: contact is diffusion-limited: every pair that reaches h_q bonds
+            prob = 1.0 if p.stick_at_contact else _capture_probability(b, p, w, i, j)
         if uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)[0] < prob:
             status = _capture(b, p, i, j, t, counters, fault)
             if status != OK:
@@ -172,6 +175,21 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
                 close_to_gap(b, i, j, p.release_gap, p)
             counters[C_BARRIER_ESCAPES] += 1
     return OK, captured
+
+
+@numba.njit(cache=True)
+def step_size(b, p, r, t, t_end):
+    """The step (s): ``dt_brownian``, or with ``brownian_displacement`` the step in which
+    the most mobile cluster (smallest summed drag) moves that far rms per axis, at most
+    ``dt_brownian``; cut to end exactly at ``t_end``."""
+    dt = p.dt_brownian
+    if p.brownian_displacement > 0.0:
+        zeta_min = np.inf
+        for c in range(b.x.size):
+            if b.label[c] == c and b.mobile[c]:
+                zeta_min = min(zeta_min, r.czeta[c])
+        dt = min(dt, p.brownian_displacement**2 * zeta_min / (2.0 * p.kT))
+    return dt if t_end - t > 1.000001 * dt else t_end - t
 
 
 @numba.njit(cache=True)
@@ -201,7 +219,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if status != OK:
             return status, t
         cluster_velocities(b, b.x, b.y, r, singletons)
-        dt = p.dt_brownian if t_end - t > 1.000001 * p.dt_brownian else t_end - t
+        dt = step_size(b, p, r, t, t_end)
         step = counters[C_STEPS]
         w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions
         w.yp[:] = b.y
@@ -214,6 +232,6 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
             return status, t
         if captured:
             singletons, stale = False, True
-        status = check_domain(b.x, b.y, p.box_h, t, fault)
+        status = check_domain(b.x, b.y, np.inf if p.periodic_y else p.box_h, t, fault)
         if status != OK:
             return status, t

@@ -147,7 +147,7 @@ def close_to_gap(b, i, j, target, p):
     of translational mobility (1/zeta_c), until the pair's gap is ``target``: the
     nanosecond fall from the capture gap into the primary minimum, done in one move."""
     dx = min_image(b.x[j] - b.x[i], p.box_w, p.periodic)
-    dy = b.y[j] - b.y[i]
+    dy = min_image(b.y[j] - b.y[i], p.box_h, p.periodic_y)
     dist = math.sqrt(dx * dx + dy * dy)
     delta = dist - b.radius[i] - b.radius[j] - target
     ci, cj = b.label[i], b.label[j]
@@ -171,8 +171,9 @@ def close_to_gap(b, i, j, target, p):
 def merge_clusters(b, a_particle, b_particle, p):
     """Bond particle a's cluster and particle b's cluster into one rigid cluster labelled
     by the smaller root.  Across the periodic seam, the absorbed cluster is shifted by a
-    whole box width so that the bonded pair is contiguous in unwrapped x."""
-    label, x = b.label, b.x
+    whole box width (and, periodic in y, a whole box height) so that the bonded pair is
+    contiguous in unwrapped coordinates."""
+    label, x, y = b.label, b.x, b.y
     la, lb = label[a_particle], label[b_particle]
     if la == lb:
         return
@@ -183,8 +184,13 @@ def merge_clusters(b, a_particle, b_particle, p):
     if p.periodic:
         dx = x[p_gone] - x[p_keep]
         shift = min_image(dx, p.box_w, True) - dx
+    shift_y = 0.0
+    if p.periodic_y:
+        dy = y[p_gone] - y[p_keep]
+        shift_y = min_image(dy, p.box_h, True) - dy
     b.mobile[keep] = b.mobile[keep] and b.mobile[gone]
     for i in range(x.size):
         if label[i] == gone:
             label[i] = keep
             x[i] += shift
+            y[i] += shift_y

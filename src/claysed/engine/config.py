@@ -46,6 +46,10 @@ class Physics:
     # Brownian motion of every mobile cluster at `temperature` (docs/engine.md, "Brownian
     # mode"). False: the paper's deterministic model.
     brownian: bool = False
+    # Brownian mode: what decides a pair that reaches the inner gap.  splitting: the
+    # barrier's splitting probability; contact: it always bonds (sticking probability 1,
+    # diffusion-limited aggregation, docs/engine.md "Diffusion-limited aggregation").
+    sticking: str = "splitting"
 
 
 @dataclass(frozen=True)
@@ -66,7 +70,7 @@ class Domain:
     box_width: float | None = None  # m; overrides area_fraction with box_height
     box_height: float | None = None  # m
     side_boundary: str = "periodic"  # periodic | wall
-    top_boundary: str = "open"  # open | wall
+    top_boundary: str = "open"  # open | wall | periodic (y wraps too: no floor; Brownian mode only)
 
 
 @dataclass(frozen=True)
@@ -91,6 +95,10 @@ class Numerics:
     # m, the inner gap below which the barrier and the primary minimum are resolved by the
     # splitting probability, not by the step; None: the smallest gap the step resolves
     brownian_inner_gap: float | None = None
+    # m: when set, each Brownian step is the one in which the most mobile cluster moves
+    # this far (rms per axis), at most brownian_time_step: the step grows as the smallest
+    # clusters are absorbed.  None: every step is brownian_time_step.
+    brownian_displacement: float | None = None
 
 
 @dataclass(frozen=True)
@@ -153,6 +161,7 @@ _RANGES: dict[str, tuple[float, float, bool]] = {
     "numerics.fixed_time_step": (0.0, 1e3, False),
     "numerics.brownian_time_step": (0.0, 1e-2, False),
     "numerics.brownian_inner_gap": (0.0, 1e-6, False),
+    "numerics.brownian_displacement": (0.0, 1e-5, False),
 }
 
 _CHOICES: dict[str, tuple[str, ...]] = {
@@ -161,7 +170,8 @@ _CHOICES: dict[str, tuple[str, ...]] = {
     "particles.diameter_distribution": ("uniform", "loguniform"),
     "particles.placement": ("jittered_lattice", "lattice", "random"),
     "domain.side_boundary": ("periodic", "wall"),
-    "domain.top_boundary": ("open", "wall"),
+    "domain.top_boundary": ("open", "wall", "periodic"),
+    "physics.sticking": ("splitting", "contact"),
 }
 
 
@@ -333,6 +343,13 @@ def _check_consistency(config: RunConfig) -> None:
             f"numerics.capture_gap = {n.capture_gap:g} m must be smaller than "
             f"numerics.interaction_cutoff = {n.interaction_cutoff:g} m"
         )
+    if not config.physics.brownian:
+        if config.physics.sticking != "splitting":
+            raise ConfigError(f"physics.sticking = {config.physics.sticking!r} decides pairs at Brownian mode's inner "
+                              "gap; it needs physics.brownian: true")
+        if d.top_boundary == "periodic":
+            raise ConfigError("domain.top_boundary = 'periodic' (y periodic, no floor) is implemented for "
+                              "physics.brownian: true only; the deterministic step control assumes a floor")
     if config.physics.brownian:
         if config.physics.van_der_waals_model == "paper_eq2":
             raise ConfigError("physics.van_der_waals_model = 'paper_eq2' has no energy (the printed Eq. 2 is not the "

@@ -173,7 +173,8 @@ def read_initial_csv(config: RunConfig) -> InitialState:
                         float(d.box_width), float(d.box_height))
 
 
-def check_initial_state(state: InitialState, periodic: bool, deepest_gap: float = 0.0) -> None:
+def check_initial_state(state: InitialState, periodic: bool, deepest_gap: float = 0.0,
+                        periodic_y: bool = False) -> None:
     """Refuse particles outside the box, overlapping each other, or closer than
     ``deepest_gap`` (m): the engine's run would stop at its first step on a pair that
     starts deeper in the Born wall than ``numerics.max_born_penetration`` allows (the
@@ -187,14 +188,20 @@ def check_initial_state(state: InitialState, periodic: bool, deepest_gap: float 
     from scipy.spatial import cKDTree
 
     points = np.column_stack([np.mod(x, state.box_width) if periodic else x, y])
-    tree = cKDTree(points, boxsize=[state.box_width, np.inf] if periodic else None)
+    if periodic_y:
+        points[:, 1] = np.mod(y, state.box_height)
+    periods = [state.box_width if periodic else np.inf, state.box_height if periodic_y else np.inf]
+    tree = cKDTree(points, boxsize=periods if periodic or periodic_y else None)
     pairs = tree.query_pairs(2 * r.max() + max(deepest_gap, 0.0), output_type="ndarray")
     if pairs.size:
         i, j = pairs[:, 0], pairs[:, 1]
         dx = x[i] - x[j]
         if periodic:
             dx -= state.box_width * np.round(dx / state.box_width)
-        gap = np.hypot(dx, y[i] - y[j]) - r[i] - r[j]
+        dy = y[i] - y[j]
+        if periodic_y:
+            dy -= state.box_height * np.round(dy / state.box_height)
+        gap = np.hypot(dx, dy) - r[i] - r[j]
         bad = gap < 0
         if np.any(bad):
             k = int(np.flatnonzero(bad)[0])

@@ -32,15 +32,18 @@ class Neighbours(NamedTuple):
 
 @numba.njit(cache=True)
 def min_image(dx, box_w, periodic):
+    """Separation ``dx`` folded to the nearest image when the axis is periodic with
+    period ``box_w`` (either axis: pass box_h, periodic_y for y)."""
     if periodic:  # 1 / box_w is hoisted out of the callers' loops; a division is not
         return dx - box_w * math.floor(dx * (1.0 / box_w) + 0.5)
     return dx
 
 
 @numba.njit(cache=True)
-def _cell_list(x, y, radius, box_w, periodic, reach):
+def _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y):
     """Bin particles into square cells of side 2 r_max + reach (columns span the period
-    when periodic, or the box plus a cell each side), or larger: at most about four cells
+    when periodic, or the box plus a cell each side; rows span the period when
+    ``periodic_y``, else the particles' heights), or larger: at most about four cells
     per particle, so that a box far larger than its particles does not allocate (box /
     cell)^2 empty cells (1e11 of them for 10 nm particles in a 1 m box).  A larger cell
     finds the same pairs, and rows are sorted, so the list does not depend on it.
@@ -52,17 +55,21 @@ def _cell_list(x, y, radius, box_w, periodic, reach):
         rmax = max(rmax, radius[i])
         ymin = min(ymin, y[i])
         ymax = max(ymax, y[i])
+    if periodic_y:
+        ymin, ymax = 0.0, box_h
     cell = 2.0 * rmax + reach
     cell = max(cell, math.sqrt((box_w + 2.0 * cell) * (ymax - ymin + cell) / (4.0 * n)))
     ncx = max(1, int(box_w // cell)) if periodic else max(1, int((box_w + 2 * cell) // cell))
-    ncy = max(1, int((ymax - ymin) // cell) + 1)
+    ncy = max(1, int(box_h // cell)) if periodic_y else max(1, int((ymax - ymin) // cell) + 1)
     cw = box_w / ncx if periodic else cell
+    ch = box_h / ncy if periodic_y else cell
     cell_of = np.empty(n, np.int64)
     count = np.zeros(ncx * ncy + 1, np.int64)
     for i in range(n):
         xw = x[i] - box_w * math.floor(x[i] / box_w) if periodic else x[i] + cell
+        yw = y[i] - box_h * math.floor(y[i] / box_h) if periodic_y else y[i] - ymin
         cx = min(max(int(xw / cw), 0), ncx - 1)
-        cy = min(max(int((y[i] - ymin) / cell), 0), ncy - 1)
+        cy = min(max(int(yw / ch), 0), ncy - 1)
         cell_of[i] = cy * ncx + cx
         count[cell_of[i] + 1] += 1
     for c in range(ncx * ncy):
@@ -76,18 +83,29 @@ def _cell_list(x, y, radius, box_w, periodic, reach):
 
 
 @numba.njit(cache=True)
-def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, fill):
+def _offsets(ncells, periodic):
+    """Neighbour cell offsets along one axis: three distinct cells at most (a period of
+    one or two cells has fewer)."""
+    if ncells >= 3 or not periodic:
+        return np.array([-1, 0, 1])
+    return np.array([0]) if ncells == 1 else np.array([0, 1])
+
+
+@numba.njit(cache=True)
+def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, fill,
+                box_h, periodic_y):
     """Visit the pairs (i, j > i) of different clusters in neighbouring cells within
-    ``reach`` of surface gap: count them per row into start[i + 1] (``fill`` False) or
-    write j at idx[start[i]...] (``fill`` True)."""
-    # neighbour cell columns: three distinct ones at most
-    offsets = np.array([-1, 0, 1]) if ncx >= 3 or not periodic else (np.array([0]) if ncx == 1 else np.array([0, 1]))
+    ``reach`` of surface gap (minimum image along each periodic axis): count them per row
+    into start[i + 1] (``fill`` False) or write j at idx[start[i]...] (``fill`` True)."""
+    offsets, offsets_y = _offsets(ncx, periodic), _offsets(ncy, periodic_y)
     pos = start[:-1].copy()
     for i in range(x.size):
         cx, cy = cell_of[i] % ncx, cell_of[i] // ncx
-        for oy in range(-1, 2):
+        for oy in offsets_y:
             ky = cy + oy
-            if ky < 0 or ky >= ncy:
+            if periodic_y:
+                ky = ky % ncy
+            elif ky < 0 or ky >= ncy:
                 continue
             for ox in offsets:
                 kx = cx + ox
@@ -101,7 +119,7 @@ def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, 
                     if j <= i or label[j] == label[i]:
                         continue
                     dx = min_image(x[j] - x[i], box_w, periodic)
-                    dy = y[j] - y[i]
+                    dy = min_image(y[j] - y[i], box_h, periodic_y)
                     if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
                         if fill:
                             idx[pos[i]] = j
@@ -125,17 +143,20 @@ def _sort_rows(start, idx):
 
 
 @numba.njit(cache=True)
-def build_neighbours(x, y, radius, label, box_w, periodic, reach):
+def build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h=1.0, periodic_y=False):
     """Half Verlet list (j > i, sorted) of pairs from different clusters whose surface gap
-    is below ``reach``; returns CSR arrays (start[n+1], idx)."""
-    ncx, ncy, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach)
+    is below ``reach``; returns CSR arrays (start[n+1], idx).  ``box_h`` is the period in y
+    when ``periodic_y``."""
+    ncx, ncy, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y)
     start = np.zeros(x.size + 1, np.int64)
     idx = np.empty(0, np.int64)
-    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, False)
+    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, False,
+                box_h, periodic_y)
     for i in range(x.size):
         start[i + 1] += start[i]
     idx = np.empty(start[x.size], np.int64)
-    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, True)
+    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, True,
+                box_h, periodic_y)
     _sort_rows(start, idx)
     return start, idx
 
@@ -163,7 +184,8 @@ def transpose_neighbours(start, idx):
 @numba.njit(cache=True)
 def neighbour_list(b, p):
     """A fresh :class:`Neighbours` of bodies ``b`` within cutoff + skin."""
-    start, idx = build_neighbours(b.x, b.y, b.radius, b.label, p.box_w, p.periodic, p.cutoff + p.skin)
+    start, idx = build_neighbours(b.x, b.y, b.radius, b.label, p.box_w, p.periodic, p.cutoff + p.skin, p.box_h,
+                                  p.periodic_y)
     tstart, tpair = transpose_neighbours(start, idx)
     m = idx.size
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),

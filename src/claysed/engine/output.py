@@ -47,6 +47,7 @@ _PARAMETER_UNITS = {
     "numerics.displacement_fraction": "1", "numerics.max_time_step": "s", "numerics.min_time_step": "s",
     "numerics.max_born_penetration": "m", "numerics.checkpoint_interval": "s", "numerics.fixed_time_step": "s", "numerics.bonding": "1",
     "physics.brownian": "1", "numerics.brownian_time_step": "s", "numerics.brownian_inner_gap": "m",
+    "numerics.brownian_displacement": "m",
 }
 
 
@@ -87,6 +88,7 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
         "box_width": traj.initial.box_width,
         "box_height": traj.initial.box_height,
         "periodic_x": int(cfg.domain.side_boundary == "periodic"),
+        "periodic_y": int(cfg.domain.top_boundary == "periodic"),
         "ionic_strength": cfg.physics.ionic_strength,
         "surface_potential": cfg.physics.surface_potential,
         "solid_density": cfg.physics.solid_density,
@@ -94,6 +96,10 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
         "debye_length": traj.debye_length,
         "wall_time": traj.wall_time,
     }
+    if traj.image_y is not None:
+        ds["image_y"] = (("time", "particle"), traj.image_y,
+                         {"units": "1", "long_name": "periodic image of y (domain.top_boundary: periodic)",
+                          "comment": "unwrapped y = y + image_y * box_height"})
     if cfg.physics.brownian:
         attrs["brownian_inner_gap_used"] = traj.inner_gap
     attrs.update({f"counter.{k}": v for k, v in traj.counters.items()})
@@ -175,4 +181,5 @@ def read_continuation(path):
     counters = {k.removeprefix("counter."): int(v) for k, v in ds.attrs.items() if k.startswith("counter.")}
     return raw, Continuation(state, ds["time"].to_numpy().astype(float), x, y,
                              ds["aggregate_id"].to_numpy().astype(np.int32), ds["deposited"].to_numpy().astype(np.int8),
-                             image, ds["bond_time"].to_numpy().astype(float), counters), dict(ds.attrs)
+                             image, ds["bond_time"].to_numpy().astype(float), counters,
+                             ds["image_y"].to_numpy().astype(np.int32) if "image_y" in ds else None), dict(ds.attrs)

@@ -42,7 +42,7 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
             if label[i] == label[j] or mobility[i] + mobility[j] == 0.0:
                 continue
             dx = min_image(x[j] - x[i], p.box_w, p.periodic)
-            dy = y[j] - y[i]
+            dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
             dist_sq = dx * dx + dy * dy
             outer = radius[i] + radius[j] + p.cutoff
             if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root

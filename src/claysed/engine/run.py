@@ -34,7 +34,7 @@ log = logging.getLogger("claysed.simulate")
 
 METHOD = "overdamped-rigid-capture"
 BROWNIAN_METHOD = "brownian-rigid-clusters-splitting-probability"
-CHECKPOINT_VERSION = 2  # 2: image_x per frame
+CHECKPOINT_VERSION = 3  # 2: image_x per frame; 3: image_y per frame
 # Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
 # a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
 # 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
@@ -68,6 +68,9 @@ class Trajectory:
     # (frames, N) int32: periodic image of x, the engine's unwrapped x // box_width (0 with walls);
     # unwrapped x = x + image_x * box_width
     image_x: np.ndarray | None = None
+    # (frames, N) int32: periodic image of y (domain.top_boundary: periodic; else 0), y wrapped
+    # into [0, box_height) then; unwrapped y = y + image_y * box_height
+    image_y: np.ndarray | None = None
 
 
 @dataclass
@@ -89,6 +92,7 @@ class Continuation:
     image_x: np.ndarray  # (F, N)
     bond_time: np.ndarray  # (N,) s
     counters: dict[str, int]
+    image_y: np.ndarray | None = None  # (F, N); None: not periodic in y
 
 
 def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_time, thermal_energy_scale=1.0):
@@ -112,7 +116,8 @@ def preflight(config: RunConfig) -> None:
     (:func:`claysed.engine.barrier.inner_gap`).  Raises ConfigError naming the key."""
     state = make_initial_state(config)
     check_initial_state(state, config.domain.side_boundary == "periodic",
-                        config.physics.born_gap - config.numerics.max_born_penetration)
+                        config.physics.born_gap - config.numerics.max_born_penetration,
+                        config.domain.top_boundary == "periodic")
     if config.physics.brownian:
         n = state.radius.size
         _setup(config, state, state.x.copy(), state.y.copy(), np.arange(n), np.ones(n, np.bool_), np.full(n, np.nan))
@@ -203,12 +208,13 @@ class _Progress:
 
 
 def _write_checkpoint(path: Path, digest: str, frame: int, t: float, x, y, label, mobile,
-                      xs, ys, ids, dep, counters, bond_time, img) -> None:
+                      xs, ys, ids, dep, counters, bond_time, img, img_y) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     with open(tmp, "wb") as handle:
         np.savez(handle, version=CHECKPOINT_VERSION, digest=digest, frame=frame, t=t, x=x, y=y,
                  label=label, mobile=mobile, xs=xs[: frame + 1], ys=ys[: frame + 1], ids=ids[: frame + 1],
-                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1])
+                 dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1],
+                 img_y=img_y[: frame + 1])
     os.replace(tmp, path)
 
 
@@ -220,6 +226,16 @@ def _read_checkpoint(path: Path, digest: str):
         return {k: data[k] for k in data.files}
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as error:  # truncated, garbled
         raise ConfigError(f"checkpoint {str(path)!r} cannot be read ({error}); delete it to start over") from None
+
+
+def _store_frame(k, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y) -> None:
+    """Frame k of the engine's state: coordinates wrapped into the box along each periodic
+    axis, with their image numbers (the engine keeps them unwrapped)."""
+    xs[k] = np.mod(x, state.box_width) if periodic else x
+    ys[k] = np.mod(y, state.box_height) if periodic_y else y
+    ids[k], dep[k] = label, ~mobile[label]
+    img[k] = np.floor_divide(x, state.box_width) if periodic else 0
+    img_y[k] = np.floor_divide(y, state.box_height) if periodic_y else 0
 
 
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
@@ -256,7 +272,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     started = wallclock.perf_counter()
     state = make_initial_state(config) if initial is None else initial.state
     periodic = config.domain.side_boundary == "periodic"
-    check_initial_state(state, periodic, config.physics.born_gap - config.numerics.max_born_penetration)
+    periodic_y = config.domain.top_boundary == "periodic"
+    check_initial_state(state, periodic, config.physics.born_gap - config.numerics.max_born_penetration,
+                        periodic_y)
     n = state.radius.size
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
     if initial is not None:
@@ -266,6 +284,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     ids = np.empty((times.size, n), np.int32)
     dep = np.empty((times.size, n), np.int8)
     img = np.zeros((times.size, n), np.int32)
+    img_y = np.zeros((times.size, n), np.int32)
     x = state.x.astype(np.float64).copy()
     y = state.y.astype(np.float64).copy()
     label = np.arange(n, dtype=np.int64)
@@ -281,7 +300,7 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         x, y, label, mobile = saved["x"], saved["y"], saved["label"], saved["mobile"].astype(np.bool_)
         xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
         ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
-        img[: first + 1] = saved["img"]
+        img[: first + 1], img_y[: first + 1] = saved["img"], saved["img_y"]
         counters[: saved["counters"].size] = saved["counters"]
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
@@ -291,15 +310,16 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         dep[: first + 1], img[: first + 1] = initial.deposited, initial.image_x
         x = initial.x[-1] + initial.image_x[-1] * state.box_width
         y = initial.y[-1].astype(np.float64).copy()
+        if initial.image_y is not None:
+            img_y[: first + 1] = initial.image_y
+            y = y + initial.image_y[-1] * state.box_height
         label = initial.aggregate_id[-1].astype(np.int64)
         mobile = initial.deposited[-1] == 0  # every member of a cluster carries its root's flag
         bond_time = initial.bond_time.astype(np.float64).copy()
         counters = np.array([initial.counters.get(name, 0) for name in _COUNTER_NAMES], np.int64)
         log.info("continuing from t = %.6g s", times[first])
     else:
-        xs[0] = np.mod(x, state.box_width) if periodic else x
-        ys[0], ids[0], dep[0] = y, label, ~mobile[label]
-        img[0] = np.floor_divide(x, state.box_width) if periodic else 0
+        _store_frame(0, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y)
     params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time, thermal_energy_scale)
     integrator = brownian.advance if config.physics.brownian else heun.advance
     fault = np.zeros(5)
@@ -313,14 +333,12 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
                                      max_steps_per_frame, counters, fault, bounds)
             if status != faults.OK:
                 _raise_fault(status, fault)
-            xs[k] = np.mod(x, state.box_width) if periodic else x
-            ys[k], ids[k], dep[k] = y, label, ~mobile[label]
-            img[k] = np.floor_divide(x, state.box_width) if periodic else 0
+            _store_frame(k, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y)
             clusters = np.unique(label).size
             bar.update(float(times[k]), f"{clusters} clusters, {int(counters[0])} steps")
             if checkpoint is not None and wallclock.perf_counter() - last_checkpoint > config.numerics.checkpoint_interval:
                 _write_checkpoint(checkpoint, digest, k, float(times[k]), x, y, label, mobile, xs, ys, ids, dep,
-                                  counters, bond_time, img)
+                                  counters, bond_time, img, img_y)
                 last_checkpoint = wallclock.perf_counter()
     finally:
         bar.close()
@@ -329,4 +347,5 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     names = engine_state.COUNTER_NAMES
     return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
                       wallclock.perf_counter() - started,
-                      inner_gap=params.inner_gap if config.physics.brownian else math.nan, image_x=img)
+                      inner_gap=params.inner_gap if config.physics.brownian else math.nan, image_x=img,
+                      image_y=img_y if periodic_y else None)

@@ -45,7 +45,7 @@ class Params(NamedTuple):
     secondary_rate: float  # 1/s
     dt_fixed: float  # s; 0: adaptive Heun
     periodic: bool  # side boundary periodic (else hard walls)
-    top_wall: bool  # hard top wall (else open)
+    top_wall: bool  # hard top wall (else open or periodic)
     bonding: bool  # bonds and deposition (else no bonds and a hard floor)
     dl_model: int  # claysed.forces.kernels double-layer model code
     vdw_model: int  # claysed.forces.kernels van der Waals model code
@@ -55,6 +55,9 @@ class Params(NamedTuple):
     dt_brownian: float  # s, the Euler-Maruyama step
     inner_gap: float  # m, pairs closer than this feel no explicit force (-inf: deterministic)
     release_gap: float  # m, where a pair that escaped the inner zone is put
+    periodic_y: bool = False  # y periodic with period box_h (domain.top_boundary: periodic; no floor)
+    stick_at_contact: bool = False  # physics.sticking: contact (every pair reaching the inner gap bonds)
+    brownian_displacement: float = 0.0  # m, rms step of the most mobile cluster (0: fixed step dt_brownian)
 
 
 class Bodies(NamedTuple):
@@ -144,6 +147,9 @@ def make_params(config, box_width: float, box_height: float, inner_gap: float = 
         dt_brownian=float(nu.brownian_time_step),
         inner_gap=float(inner_gap),
         release_gap=RELEASE_FACTOR * float(inner_gap) if math.isfinite(inner_gap) else -math.inf,
+        periodic_y=dom.top_boundary == "periodic",
+        stick_at_contact=ph.sticking == "contact",
+        brownian_displacement=float(nu.brownian_displacement or 0.0),
     )
 
 

@@ -1,7 +1,8 @@
 """External forces and the box: gravity minus buoyancy, hard frictionless walls.
 
 Side walls (``domain.side_boundary: wall``), the top wall (``domain.top_boundary: wall``)
-and, without bonding, the floor are constraints, not springs: a mobile cluster that crossed
+and, without bonding, the floor are constraints, not springs (a box periodic in y,
+``domain.top_boundary: periodic``, has neither floor nor top wall): a mobile cluster that crossed
 one is translated back until its outermost member touches it.  A wall held as a
 constraint adds no stiffness to the step control, as a penalty spring would.
 """
@@ -38,7 +39,7 @@ def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
     (``factor`` 1) or mirror it about the wall (``factor`` 2: the reflecting boundary of
     Brownian motion).  ``push`` (float64[4 n]) is work space: per cluster the largest
     overlap with the left, right, floor and top wall."""
-    side, top, floor = not p.periodic, p.top_wall, not p.bonding
+    side, top, floor = not p.periodic, p.top_wall, not (p.bonding or p.periodic_y)
     if not (side or top or floor):
         return
     if singletons:
