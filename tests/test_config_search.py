@@ -136,7 +136,7 @@ def test_initial_pair_deeper_than_the_threshold_is_refused(monkeypatch):
                         r"physics.born_gap - numerics.max_born_penetration = 5e-10 m allows; raise "
                         r"particles.min_initial_gap to at least that \(\d+ such pair\(s\) in all\)", message), message
     original = initial.check_initial_state
-    monkeypatch.setattr(run, "check_initial_state", lambda state, periodic, deepest=0.0: original(state, periodic))
+    monkeypatch.setattr(run, "check_initial_state", lambda state, periodic, deepest=0.0, periodic_y=False: original(state, periodic))
     with pytest.raises(SimulationError, match=r"at t = 0 s: Born-wall penetration"):
         simulate(load_config(CLOSE), progress=False)
 
