@@ -33,11 +33,12 @@ import time
 PAPER = {"physics": {"brownian": True, "ionic_strength": 0.001}}
 
 
-def _config(n: int, steps: int, dt: float = 1e-5):
+def _config(n: int, steps: int, dt: float = 1e-5, skin: float = 2e-7):
     from claysed.engine import load_config
 
     raw = {"physics": dict(PAPER["physics"]), "particles": {"num_particles": n},
-           "numerics": {"duration": steps * dt, "frame_interval": steps * dt, "brownian_time_step": dt}}
+           "numerics": {"duration": steps * dt, "frame_interval": steps * dt, "brownian_time_step": dt,
+                        "neighbour_skin": skin}}
     return load_config(raw)
 
 
@@ -49,7 +50,7 @@ def _rss_kib() -> int:
     return 0
 
 
-def child(n: int, threads: int, short: int) -> None:
+def child(n: int, threads: int, short: int, dt: float, skin: float) -> None:
     """One measurement, printed as JSON (runs in its own process)."""
     from claysed.engine import simulate
 
@@ -57,7 +58,7 @@ def child(n: int, threads: int, short: int) -> None:
     baseline = _rss_kib()
     out = {"n": n, "threads": threads, "short": short}
     for key, steps in (("a", short), ("b", 2 * short)):
-        cfg = _config(n, steps)
+        cfg = _config(n, steps, dt, skin)
         cpu, wall = time.process_time(), time.perf_counter()
         traj = simulate(cfg, progress=False, threads=threads)
         out[f"cpu_{key}"], out[f"wall_{key}"] = time.process_time() - cpu, time.perf_counter() - wall
@@ -95,20 +96,24 @@ def main() -> None:
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--short", type=int, default=200, help="steps of the shorter run (the longer is twice)")
     parser.add_argument("--paper", action="store_true", help="also the 700-particle 7 s paper run")
+    parser.add_argument("--dt", type=float, default=1e-5, help="numerics.brownian_time_step [s]")
+    parser.add_argument("--skin", type=float, default=2e-7, help="numerics.neighbour_skin [m]")
     parser.add_argument("--child", nargs=3, type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
-        child(*args.child)
+        child(*args.child, args.dt, args.skin)
         return
-    print("Brownian mode, paper system at 1 mM / 50 mV, dt = 1e-5 s; per particle-step = CPU (process) time "
-          "of the extra steps / (N x steps); 7 s = 700,000 steps")
+    steps_7s = round(7.0 / args.dt)
+    print(f"Brownian mode, paper system at 1 mM / 50 mV, dt = {args.dt:g} s, skin {args.skin:g} m; per "
+          f"particle-step = time of the extra steps / (N x steps); 7 s = {steps_7s} steps")
     print(f"{'N':>7} {'thr':>3} {'ns CPU/p-step':>13} {'ns wall/p-step':>14} {'steps/rebuild':>13} "
           f"{'7 s CPU [min]':>13} {'7 s wall [min]':>14} {'B/particle':>10} {'load':>5}")
     for n in args.sizes:
         for threads in args.threads:
             env = dict(os.environ, NUMBA_NUM_THREADS=str(max(threads, 1)))
             load = os.getloadavg()[0]
-            done = subprocess.run([sys.executable, __file__, "--child", str(n), str(threads), str(args.short)],
+            done = subprocess.run([sys.executable, __file__, "--child", str(n), str(threads), str(args.short),
+                                   "--dt", str(args.dt), "--skin", str(args.skin)],
                                   capture_output=True, text=True, env=env, check=True)
             r = json.loads(done.stdout.strip().splitlines()[-1])
             extra = (r["steps_b"] - r["steps_a"]) * n
@@ -117,7 +122,7 @@ def main() -> None:
             rebuilds = (r["rebuilds_b"] - r["rebuilds_a"])
             per_rebuild = (r["steps_b"] - r["steps_a"]) / rebuilds if rebuilds > 0 else float("inf")
             memory = ((r["peak_kib"] - r["baseline_kib"]) * 1024 - r["frames_bytes"]) / n
-            full = 700_000 * n
+            full = steps_7s * n
             print(f"{n:>7d} {threads:>3d} {cpu * 1e9:>13.1f} {wall * 1e9:>14.1f} {per_rebuild:>13.1f} "
                   f"{cpu * full / 60:>13.1f} {wall * full / 60:>14.1f} {memory:>10.0f} {load:>5.2f}", flush=True)
     if args.paper:

@@ -28,7 +28,7 @@ from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, 
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
-from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, uniforms4
+from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, uniforms4
 from claysed.engine.state import C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS
 from claysed.engine.walls import enforce_walls, external_forces
 
@@ -36,18 +36,33 @@ from claysed.engine.walls import enforce_walls, external_forces
 @numba.njit(cache=True)
 def _cluster_kicks(b, p, r, q, dt, step, singletons):
     """Per mobile cluster root c: translation (q.cfx, q.cfy, m) and rotation q.ctq (rad)
-    of one Euler-Maruyama step from the net force and torque in r."""
-    for c in range(b.x.size):
-        if b.label[c] != c or not b.mobile[c]:
+    of one Euler-Maruyama step from the net force and torque in r.  Clusters 2k and 2k + 1
+    share the Philox block k of the motion stream (rng.normal_pair), so it is drawn once
+    for both, with the same bits as two normal_pair calls."""
+    n = b.x.size
+    for k in range((n + 1) // 2):
+        c0 = 2 * k
+        need0 = b.label[c0] == c0 and b.mobile[c0]
+        need1 = c0 + 1 < n and b.label[c0 + 1] == c0 + 1 and b.mobile[c0 + 1]
+        if not (need0 or need1):
             continue
-        n1, n2 = normal_pair(p.seed, step, c, STREAM_MOTION)
-        s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
-        q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
-        q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
-        q.ctq[c] = 0.0
-        if not singletons:  # a sphere's own turn moves nothing
-            n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
-            q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
+        if need0 and need1:
+            g0, g1, g2, g3 = normals4(p.seed, step, k, STREAM_MOTION)
+        else:
+            g0, g1 = normal_pair(p.seed, step, c0 if need0 else c0 + 1, STREAM_MOTION)
+            g2, g3 = g0, g1
+        for m in range(2):
+            c = c0 + m
+            if not (need0 if m == 0 else need1):
+                continue
+            n1, n2 = (g0, g1) if m == 0 else (g2, g3)
+            s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
+            q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
+            q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
+            q.ctq[c] = 0.0
+            if not singletons:  # a sphere's own turn moves nothing
+                n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
+                q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
 
 
 @numba.njit(cache=True)
@@ -140,7 +155,10 @@ def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic,
                 continue
             dx = min_image(x[j] - x[i], box_w, periodic)
             dy = min_image(y[j] - y[i], box_h, periodic_y)
-            if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
+            dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
+            if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
+                continue
+            if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
                 out[count] = t
                 count += 1
     return out[:count]

@@ -120,7 +120,10 @@ def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, 
                         continue
                     dx = min_image(x[j] - x[i], box_w, periodic)
                     dy = min_image(y[j] - y[i], box_h, periodic_y)
-                    if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
+                    dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
+                    if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: no square root
+                        continue
+                    if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
                         if fill:
                             idx[pos[i]] = j
                             pos[i] += 1
