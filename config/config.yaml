@@ -217,6 +217,16 @@ sweeps:
 # them.  Three is the minimum for a spread; add seeds to narrow the binned means.
 seeds: [1, 2, 3]
 
+# What each simulate job asks for: threads (used from 2,000 particles on; the trajectory
+# does not depend on them), memory [MB] and a wall-time limit [min].  Measured on the
+# default config: <= 12 s and ~250 MB per run.  The SLURM profile passes these on
+# (workflow/profiles/slurm); --set-threads / --set-resources still override them.
+resources:
+  simulate:
+    threads: 1
+    mem_mb: 1000
+    runtime: 60
+
 # Aggregate analysis (docs/analysis.md).
 analysis:
   # Particles closer than this surface gap [m] belong to one aggregate (the paper: 10 A).

@@ -411,6 +411,17 @@ def test_preset_loads_and_validates_at_every_grid_point(path):
     if path.stem == "brownian":
         _check_brownian_grid(config)
         return
+    if path.stem == "large":  # Brownian at 1e5 particles: its point passes the method's checks, its
+        from claysed.engine.run import preflight  # jobs ask for more than the defaults' 1 thread, 1 GB, 1 h
+
+        for ionic, potential in grid(config["sweeps"]):
+            raw = copy.deepcopy(config["simulation"])
+            raw["physics"].update(ionic_strength=ionic, surface_potential=potential)
+            preflight(load_config(raw))
+        job = config["resources"]["simulate"]
+        assert config["simulation"]["particles"]["num_particles"] == 100_000
+        assert job["threads"] == 2 and job["mem_mb"] > 1000 and job["runtime"] > 60
+        return
     assert sorted(config["sweeps"]["ionic_strength"]["values"]) == [0.001, 0.01, 0.1, 1.0]
     assert sorted(config["sweeps"]["surface_potential"]["values"]) == [0.05, 0.1, 0.15, 0.2, 0.25]
     expected_model = {"literal": "paper_eq1", "literal_hhf": "hhf", "lsa": "lsa",
@@ -445,6 +456,10 @@ def test_preset_outputs_stay_in_their_own_directory(path, tmp_path):
     files = [f.strip() for line in outputs for f in line.split(",")]
     assert files and all(f.startswith(f"results/presets/{path.stem}/") for f in files), files[:5]
     assert f"results/presets/{path.stem}/tables/reproduction.csv" in files
+    if path.stem == "large":  # the simulate job asks for the preset's resources.simulate
+        job = proc.stdout[proc.stdout.index("rule simulate:"):]
+        job = job[:job.find("\nrule ", 1)]
+        assert re.search(r"resources: .*runtime=600, mem_mb=3000", job), job
 
 
 def test_discussion_names_the_models_that_reproduce_each_claim(claims):

@@ -101,6 +101,7 @@ for _where, _gaps in (
 SIMULATION = config["simulation"]
 SWEEPS = config["sweeps"]
 SEEDS = [int(s) for s in config["seeds"]]
+SIMULATE_JOB = config["resources"]["simulate"]
 ANALYSIS = config["analysis"]
 FIGURES = config["figures"]
 CONDITIONS = ["ionic_strength", "surface_potential"]

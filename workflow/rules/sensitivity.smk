@@ -24,10 +24,11 @@ rule simulate_sensitivity:
         f"{RESULTS}/benchmarks/simulate/sensitivity/{{parameter}}={{value}}/{POINT}/seed={{seed}}.tsv"
     conda:
         "../envs/claysed.yaml"
-    threads: 1
+    # as rule simulate: the config's resources.simulate
+    threads: SIMULATE_JOB["threads"]
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=SIMULATE_JOB["mem_mb"],
+        runtime=SIMULATE_JOB["runtime"],
     params:
         run=lambda wildcards: SENSITIVITY_CONFIGS[
             (wildcards.parameter, wildcards.value, int(wildcards.seed))

@@ -11,13 +11,13 @@ rule simulate:
     conda:
         "../envs/claysed.yaml"
     # Threads of the pair-force loop (used from 2,000 particles on; the trajectory does not
-    # depend on them).  Raise with --set-threads simulate=N only on otherwise idle cores.
-    threads: 1
-    # Measured on the default config: <= 12 s and ~250 MB per run; generous margins for a
-    # cluster (runtime in minutes).  Override per cluster in the profile (set-resources).
+    # depend on them), memory [MB] and runtime [min]: the config's resources.simulate
+    # (config/config.yaml; config/presets/large.yaml asks for more).  Raise threads only
+    # on otherwise idle cores.
+    threads: SIMULATE_JOB["threads"]
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=SIMULATE_JOB["mem_mb"],
+        runtime=SIMULATE_JOB["runtime"],
     params:
         run=run_config,
     script:

@@ -252,6 +252,20 @@ properties:
               additionalProperties: false
         additionalProperties: false
     additionalProperties: false
+  resources:
+    description: what each simulate job asks of the machine or of SLURM (the SLURM profile passes these on)
+    type: object
+    default: {}
+    properties:
+      simulate:
+        type: object
+        default: {}
+        properties:
+          threads: {description: "threads of one simulation (used from 2,000 particles on; the trajectory does not depend on them) [1]", type: integer, minimum: 1, default: 1}
+          mem_mb: {description: "memory of one simulation [MB]", type: integer, minimum: 100, default: 1000}
+          runtime: {description: "wall time limit of one simulation [min]", type: integer, minimum: 1, default: 60}
+        additionalProperties: false
+    additionalProperties: false
   seeds:
     description: replicate seeds [1]
     type: array

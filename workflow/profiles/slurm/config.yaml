@@ -21,6 +21,9 @@ slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 20
 
 # Partition and resources: edit for your cluster.  runtime in minutes, mem_mb in MB.
+# simulate's threads, mem_mb and runtime come from the study config (resources.simulate:
+# config/config.yaml, config/presets/large.yaml), so they are not set here; a value set
+# here would override every preset's.
 default-resources:
   slurm_partition: main
   mem_mb: 1000
@@ -28,7 +31,3 @@ default-resources:
 set-resources:
   simulate:
     slurm_partition: main
-    mem_mb: 1000
-    runtime: 60
-set-threads:
-  simulate: 1
