@@ -101,6 +101,21 @@ def test_pair_across_the_y_seam_sticks_and_unwraps(tmp_path):
         _, sizes, rg = fractal.trajectory_clusters(ds)
     # touching at the capture move's gap (the Born gap: no forces): R_g = (d + gap) / 2
     assert sizes.tolist() == [2] and abs(rg[0] - 0.5e-6) < 1e-9
+    # the exports: box periodic in y (Ly = box_height), y images, the bond across the seam
+    import gsd.hoomd
+
+    from claysed.export import export
+
+    with gsd.hoomd.open(str(export(out, tmp_path / "seam.gsd")), "r") as frames:
+        last = frames[-1]
+        assert last.configuration.box[1] == pytest.approx(h / 1e-10, rel=1e-6)
+        assert last.bonds.group.tolist() == [[0, 1]]
+        box = np.asarray(last.configuration.box[:2], float)
+        unwrapped = last.particles.position[:, :2].astype(float) + last.particles.image[:, :2] * box
+        # centre distance d + Born gap = 10,006 angstrom (single precision: ~0.1 angstrom), not ~h
+        assert abs(np.hypot(*(unwrapped[1] - unwrapped[0])) - 1.0006e4) < 1.0
+    header = (export(out, tmp_path / "seam.xyz")).read_text().splitlines()[1]
+    assert 'pbc="T T F"' in header and "image_x:I:1:image_y:I:1" in header
 
 
 def test_periodic_y_and_contact_sticking_need_brownian_mode():

@@ -54,7 +54,9 @@ class Frames:
     time : (F,) s; x : (F, N) m, in [0, box_width) when periodic; y : (F, N) m above the
     floor; radius : (N,) m; aggregate_id : (F, N) int; image_x : (F, N) int, unwrapped
     x = x + image_x * box_width; aggregate_source : "engine" (the file's aggregate_id) or
-    "gap" (the 10 Å rule, for files without one).
+    "gap" (the 10 Å rule, for files without one); periodic_y, image_y : a box periodic in y
+    too (``domain.top_boundary: periodic``), y in [0, box_height), unwrapped y = y +
+    image_y * box_height.
     """
 
     path: Path
@@ -69,6 +71,8 @@ class Frames:
     periodic: bool
     bond_reach: float
     aggregate_source: str
+    periodic_y: bool = False
+    image_y: np.ndarray | None = None
 
     @property
     def num_frames(self) -> int:
@@ -82,7 +86,8 @@ class Frames:
     def box(self) -> tuple[float, float]:
         """The padded box ``(Lx, Ly)`` [m] that every export uses (module docstring)."""
         top = max(self.box_height, float(np.max(self.y + self.radius))) if self.y.size else self.box_height
-        return (self.box_width if self.periodic else 2.0 * self.box_width), 2.0 * top
+        return (self.box_width if self.periodic else 2.0 * self.box_width), (
+            self.box_height if self.periodic_y else 2.0 * top)
 
 
 def image_from_continuity(x, box_width: float) -> np.ndarray:
@@ -120,16 +125,19 @@ def read_frames(path) -> Frames:
     else:
         image = image_from_continuity(x, width) if periodic else np.zeros(x.shape, np.int32)
     reach = float(np.asarray(ds.attrs.get("numerics.interaction_cutoff", DEFAULT_BOND_REACH)).item())
-    return Frames(path, time, x, y, radius, ids, image, width, height, periodic, reach, source)
+    periodic_y = bool(int(np.asarray(ds.attrs.get("periodic_y", 0)).item()))
+    image_y = ds["image_y"].to_numpy().astype(np.int32) if "image_y" in ds else np.zeros(x.shape, np.int32)
+    return Frames(path, time, x, y, radius, ids, image, width, height, periodic, reach, source, periodic_y, image_y)
 
 
-def spanning_bonds(x, y, radius, labels, box_width: float, periodic: bool, reach: float) -> np.ndarray:
+def spanning_bonds(x, y, radius, labels, box_width: float, periodic: bool, reach: float,
+                   box_height: float = 0.0, periodic_y: bool = False) -> np.ndarray:
     """Bonds ``(M, 2)`` (i < j) of one frame: a minimum spanning tree of surface gaps of each
     cluster of ``labels`` (K clusters of N particles give N - K bonds).
 
     Candidates are the same-label pairs within ``2 max(radius) + reach`` (k-d tree, minimum
-    image in x when periodic); a cluster they leave disconnected takes the tree of all its
-    pairs instead.
+    image in x when periodic, in y when ``periodic_y`` with period ``box_height``); a
+    cluster they leave disconnected takes the tree of all its pairs instead.
     """
     x, y, radius = (np.asarray(a, float) for a in (x, y, radius))
     labels = np.asarray(labels)
@@ -137,17 +145,26 @@ def spanning_bonds(x, y, radius, labels, box_width: float, periodic: bool, reach
     if n < 2:
         return np.empty((0, 2), np.int64)
     cutoff = 2.0 * float(np.max(radius)) + reach
-    if periodic:
-        xw = np.mod(x, box_width)
-        xw[xw >= box_width] = 0.0
-        span = float(np.ptp(y)) + 4.0 * cutoff + 1.0
-        tree = cKDTree(np.column_stack([xw, y - np.min(y)]), boxsize=[box_width, 2.0 * span])
+    if periodic or periodic_y:
+        points, sizes = [], []
+        for values, period, wrap in ((x, box_width, periodic), (y, box_height, periodic_y)):
+            if wrap:
+                folded = np.mod(values, period)
+                folded[folded >= period] = 0.0
+                points.append(folded)
+                sizes.append(period)
+            else:  # an open axis: a period far beyond any separation
+                span = float(np.ptp(values)) + 4.0 * cutoff + 1.0
+                points.append(values - np.min(values))
+                sizes.append(2.0 * span)
+        tree = cKDTree(np.column_stack(points), boxsize=sizes)
     else:
         tree = cKDTree(np.column_stack([x, y]))
     pairs = tree.query_pairs(cutoff, output_type="ndarray").reshape(-1, 2)
     pairs = pairs[labels[pairs[:, 0]] == labels[pairs[:, 1]]]
     i, j = pairs[:, 0], pairs[:, 1]
-    gap = np.hypot(minimum_image(x[j] - x[i], box_width, periodic), y[j] - y[i]) - radius[i] - radius[j]
+    gap = np.hypot(minimum_image(x[j] - x[i], box_width, periodic),
+                   minimum_image(y[j] - y[i], box_height, periodic_y)) - radius[i] - radius[j]
     graph = coo_matrix((_weights(gap), (i, j)), shape=(n, n)).tocsr()
     tree_graph = minimum_spanning_tree(graph).tocoo()
     bonds = [np.column_stack([tree_graph.row, tree_graph.col])]
@@ -157,7 +174,7 @@ def spanning_bonds(x, y, radius, labels, box_width: float, periodic: bool, reach
         if members.size > 1 and np.unique(component[members]).size > 1:
             # too far apart for the cut-off: replace its partial trees by the dense tree
             bonds = [b[~np.isin(b[:, 0], members)] for b in bonds]
-            bonds.append(_dense_tree(x, y, radius, members, box_width, periodic))
+            bonds.append(_dense_tree(x, y, radius, members, box_width, periodic, box_height, periodic_y))
     out = np.vstack(bonds).astype(np.int64)
     out = np.column_stack([out.min(axis=1), out.max(axis=1)])
     return out[np.lexsort((out[:, 1], out[:, 0]))]
@@ -169,10 +186,10 @@ def _weights(gap):
     return np.maximum(gap, 0.0) + 1e-30
 
 
-def _dense_tree(x, y, radius, members, box_width, periodic) -> np.ndarray:
+def _dense_tree(x, y, radius, members, box_width, periodic, box_height=0.0, periodic_y=False) -> np.ndarray:
     xm, ym, rm = x[members], y[members], radius[members]
     gap = np.hypot(minimum_image(xm[:, None] - xm[None, :], box_width, periodic),
-                   ym[:, None] - ym[None, :]) - rm[:, None] - rm[None, :]
+                   minimum_image(ym[:, None] - ym[None, :], box_height, periodic_y)) - rm[:, None] - rm[None, :]
     # a sparse graph: the dense input would take weights below 1e-8 for missing edges
     i, j = np.triu_indices(members.size, k=1)
     graph = coo_matrix((_weights(gap[i, j]), (i, j)), shape=gap.shape).tocsr()
@@ -183,7 +200,7 @@ def _dense_tree(x, y, radius, members, box_width, periodic) -> np.ndarray:
 def frame_bonds(frames: Frames, k: int) -> np.ndarray:
     """:func:`spanning_bonds` of frame ``k``."""
     return spanning_bonds(frames.x[k], frames.y[k], frames.radius, frames.aggregate_id[k],
-                          frames.box_width, frames.periodic, frames.bond_reach)
+                          frames.box_width, frames.periodic, frames.bond_reach, frames.box_height, frames.periodic_y)
 
 
 def format_of(path, fmt: str | None = None) -> str:
@@ -245,9 +262,12 @@ def write_gsd(frames: Frames, path) -> None:
             frame.configuration.box = [lx / ANGSTROM, ly / ANGSTROM, 0.0, 0.0, 0.0, 0.0]
             position = np.zeros((n, 3), np.float32)
             position[:, 0] = (frames.x[k] - frames.box_width / 2.0) / ANGSTROM
-            position[:, 1] = (frames.y[k] - top / 2.0) / ANGSTROM
+            # open top: the column centred in a box twice its height; periodic y: the box
+            position[:, 1] = (frames.y[k] - (ly / 2.0 if frames.periodic_y else top / 2.0)) / ANGSTROM
             image = np.zeros((n, 3), np.int32)
             image[:, 0] = frames.image_x[k]
+            if frames.periodic_y:
+                image[:, 1] = frames.image_y[k]
             frame.particles.N = n
             frame.particles.types = [PARTICLE_TYPE]
             frame.particles.typeid = np.zeros(n, np.uint32)
@@ -270,19 +290,21 @@ def write_xyz(frames: Frames, path) -> None:
     [s] and ``pbc``; then one line per particle."""
     lx, ly = frames.box
     lz = 2.0 * float(np.max(frames.radius))  # nominal: the system is 2-D
-    pbc = "T F F" if frames.periodic else "F F F"
+    pbc = f"{'T' if frames.periodic else 'F'} {'T' if frames.periodic_y else 'F'} F"
+    columns = "image_x:I:1:image_y:I:1" if frames.periodic_y else "image_x:I:1"
     radius = frames.radius / ANGSTROM
     with open(path, "w") as handle:
         for k in range(frames.num_frames):
             handle.write(f"{frames.num_particles}\n")
             handle.write(
                 f'Lattice="{lx / ANGSTROM:.10g} 0 0 0 {ly / ANGSTROM:.10g} 0 0 0 {lz / ANGSTROM:.10g}" '
-                "Properties=species:S:1:pos:R:3:Radius:R:1:aggregate_id:I:1:image_x:I:1 "
+                f"Properties=species:S:1:pos:R:3:Radius:R:1:aggregate_id:I:1:{columns} "
                 f'Time={frames.time[k]:.12g} pbc="{pbc}" aggregates={frames.aggregate_source} '
                 f'source="claysed {__version__} export"\n')
             x, y = frames.x[k] / ANGSTROM, frames.y[k] / ANGSTROM
             ids, image = frames.aggregate_id[k], frames.image_x[k]
-            handle.writelines(f"{PARTICLE_TYPE} {x[i]:.10g} {y[i]:.10g} 0 {radius[i]:.10g} {ids[i]} {image[i]}\n"
+            tail = [f" {v}" for v in frames.image_y[k]] if frames.periodic_y else [""] * frames.num_particles
+            handle.writelines(f"{PARTICLE_TYPE} {x[i]:.10g} {y[i]:.10g} 0 {radius[i]:.10g} {ids[i]} {image[i]}{tail[i]}\n"
                               for i in range(frames.num_particles))
 
 
@@ -325,6 +347,9 @@ def write_amber(frames: Frames, path) -> None:
         ids.long_name = "rigid cluster label (lowest member index)"
         image = nc.createVariable("image_x", "i4", ("frame", "atom"))
         image.long_name = "periodic image of x: unwrapped x = x + image_x * cell a"
+        if frames.periodic_y:
+            image_y = nc.createVariable("image_y", "i4", ("frame", "atom"))
+            image_y.long_name = "periodic image of y: unwrapped y = y + image_y * cell b"
         lz = 2.0 * float(np.max(frames.radius)) / ANGSTROM  # nominal: the system is 2-D
         for k in range(frames.num_frames):
             time[k] = frames.time[k] / PICOSECOND
@@ -336,3 +361,5 @@ def write_amber(frames: Frames, path) -> None:
             radius[k] = frames.radius / ANGSTROM
             ids[k] = frames.aggregate_id[k]
             image[k] = frames.image_x[k]
+            if frames.periodic_y:
+                image_y[k] = frames.image_y[k]
