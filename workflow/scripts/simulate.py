@@ -5,7 +5,6 @@ import sys
 from pathlib import Path
 
 from claysed.engine import load_config, simulate
-from claysed.engine.output import to_dataset, write_netcdf
 from claysed.engine.run import config_digest
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log too
@@ -20,7 +19,9 @@ for stale in output.parent.glob(f"{output.stem}.checkpoint-*.npz"):
         logging.info("removing checkpoint of another config: %s", stale)
         stale.unlink()
 logging.info("run config: %s", snakemake.params.run)
-# the rule's threads (1 by default; --set-threads simulate=N for large systems on idle cores)
-trajectory = simulate(config, checkpoint=checkpoint, resume=True, progress=True, threads=snakemake.threads)
-write_netcdf(to_dataset(trajectory), output)
+# the rule's threads (resources.simulate.threads of the config); the frames go to the file
+# one by one (a partial file beside it, renamed when the run completes; a resumed job
+# writes on into it)
+trajectory = simulate(config, checkpoint=checkpoint, resume=True, progress=True, threads=snakemake.threads,
+                      output=output)
 logging.info("counters %s, wall time %.1f s; wrote %s", trajectory.counters, trajectory.wall_time, output)

@@ -177,17 +177,24 @@ def run(args: argparse.Namespace) -> int:
     if args.threads > numba.get_num_threads():
         print(f"claysed simulate: --threads {args.threads} is more than the {numba.get_num_threads()} threads "
               f"Numba has (NUMBA_NUM_THREADS); using {numba.get_num_threads()}", file=sys.stderr)
+    # a new run streams its frames into the file (never all in memory); a continued one
+    # already holds the old frames, and its history and wall time add up
+    stream = previous is None
     traj = simulate(config, checkpoint=checkpoint, resume=args.resume, progress=not args.quiet,
-                    threads=args.threads, initial=initial)
-    dataset = to_dataset(traj)
-    if previous is not None:
+                    threads=args.threads, initial=initial, output=args.output if stream else None)
+    if not stream:
+        dataset = to_dataset(traj)
         dataset.attrs["history"] = (f"{previous.get('history', '')}\n{dataset.attrs['history']} "
                                     f"--continue-from {args.continue_from} (from t = {initial.times[-1]:g} s)")
         dataset.attrs["wall_time"] = float(previous.get("wall_time", 0.0)) + traj.wall_time
-    write_netcdf(dataset, args.output)
+        write_netcdf(dataset, args.output)
     if not args.quiet:
+        from claysed.engine.run import frame_times
+
         c = traj.counters
-        print(f"claysed simulate: wrote {args.output} ({traj.times.size} frames, {traj.initial.radius.size} particles; "
+        frames = frame_times(config.numerics.duration, config.numerics.frame_interval).size if stream \
+            else traj.times.size
+        print(f"claysed simulate: wrote {args.output} ({frames} frames, {traj.initial.radius.size} particles; "
               f"{c['steps']} steps, {c['primary_bonds']} primary and {c['secondary_bonds']} secondary bonds, "
               f"{c['depositions']} depositions, "
               f"{traj.wall_time:.1f} s wall)", file=sys.stderr)

@@ -51,9 +51,26 @@ _PARAMETER_UNITS = {
 }
 
 
+# Per-frame variables: (name, netCDF type, attributes)
+_IMAGE_Y_ATTRS = {"units": "1", "long_name": "periodic image of y (domain.top_boundary: periodic)",
+                  "comment": "unwrapped y = y + image_y * box_height"}
+
+
+def _frame_variables(periodic_y: bool):
+    out = [("x", "f8", quantities.attrs("x")), ("y", "f8", quantities.attrs("y")),
+           ("aggregate_id", "i4", {"units": "1", "long_name": "rigid cluster label (lowest member index)"}),
+           ("deposited", "i1", {"units": "1", "long_name": "1 once the particle's cluster rests on the floor"}),
+           ("image_x", "i4", {"units": "1", "long_name": "periodic image of x (0 with side walls)",
+                              "comment": "unwrapped x = x + image_x * box_width"})]
+    return out + [("image_y", "i4", _IMAGE_Y_ATTRS)] if periodic_y else out
+
+
+_BOND_TIME_ATTRS = {"units": "s", "long_name": "time the particle first bonded to another (NaN: never)"}
+_PARTICLE_ATTRS = {"long_name": "particle index", "units": "1"}
+
+
 def to_dataset(traj: Trajectory) -> xr.Dataset:
     """The trajectory as a self-describing Dataset (SI units, CF-style attributes)."""
-    cfg = traj.config
     n = traj.initial.radius.size
     ds = xr.Dataset(
         {
@@ -68,15 +85,24 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
                         {"units": "1", "long_name": "periodic image of x (0 with side walls)",
                          "comment": "unwrapped x = x + image_x * box_width"}),
             "radius": (("particle",), traj.initial.radius, quantities.attrs("radius")),
-            "bond_time": (("particle",), traj.bond_time,
-                          {"units": "s", "long_name": "time the particle first bonded to another (NaN: never)"}),
+            "bond_time": (("particle",), traj.bond_time, _BOND_TIME_ATTRS),
             "surface_potential": (("particle",), traj.initial.surface_potential, quantities.attrs("surface_potential")),
         },
         coords={
             "time": ("time", traj.times, TIME_ATTRS),
-            "particle": ("particle", np.arange(n, dtype=np.int32), {"long_name": "particle index", "units": "1"}),
+            "particle": ("particle", np.arange(n, dtype=np.int32), _PARTICLE_ATTRS),
         },
     )
+    if traj.image_y is not None:
+        ds["image_y"] = (("time", "particle"), traj.image_y, _IMAGE_Y_ATTRS)
+    ds.attrs.update(global_attributes(traj))
+    return ds
+
+
+def global_attributes(traj: Trajectory) -> dict:
+    """The file's global attributes: conventions, provenance, the headline values the
+    analysis reads, the counters and every config value (``section.key``) with units."""
+    cfg = traj.config
     attrs = {
         "Conventions": CONVENTIONS,
         "title": "claysed trajectory: kaolinite particles settling with DLVO forces",
@@ -96,10 +122,6 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
         "debye_length": traj.debye_length,
         "wall_time": traj.wall_time,
     }
-    if traj.image_y is not None:
-        ds["image_y"] = (("time", "particle"), traj.image_y,
-                         {"units": "1", "long_name": "periodic image of y (domain.top_boundary: periodic)",
-                          "comment": "unwrapped y = y + image_y * box_height"})
     if cfg.physics.brownian:
         attrs["brownian_inner_gap_used"] = traj.inner_gap
     attrs.update({f"counter.{k}": v for k, v in traj.counters.items()})
@@ -107,8 +129,77 @@ def to_dataset(traj: Trajectory) -> xr.Dataset:
     attrs["units"] = "; ".join(f"{k}: {u}" for k, u in _PARAMETER_UNITS.items()) + (
         "; box_width: m; box_height: m; ionic_strength: mol/L; surface_potential: V; solid_density: kg m-3;"
         " water_density: kg m-3; debye_length: m; wall_time: s; brownian_inner_gap_used: m")
-    ds.attrs.update(attrs)
-    return ds
+    return attrs
+
+
+class FrameWriter:
+    """The trajectory file written frame by frame: netCDF4 with an unlimited ``time``
+    dimension, each per-frame variable zlib-compressed in chunks of one frame, so a run
+    never holds more than its current frame.  The file is built as ``.<name>.partial``
+    beside ``path`` and renamed onto it by :meth:`close` (atomic); a resumed run reopens
+    the partial file and writes on from its checkpoint's frame.  The layout, variables and
+    attributes are those of :func:`to_dataset` (tests/test_output_stream.py compares them)."""
+
+    def __init__(self, path, initial, periodic_y: bool, resume: bool = False):
+        import netCDF4
+
+        self.path = Path(path)
+        self.partial = self.path.with_name(f".{self.path.name}.partial")
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.names = [name for name, _, _ in _frame_variables(periodic_y)]
+        if resume and self.partial.exists():
+            self.nc = netCDF4.Dataset(self.partial, "a")
+            return
+        n = initial.radius.size
+        nc = self.nc = netCDF4.Dataset(self.partial, "w", format="NETCDF4")
+        nc.createDimension("time", None)
+        nc.createDimension("particle", n)
+        time = nc.createVariable("time", "f8", ("time",), fill_value=False)  # CF 2.5.1: no fill on coordinates
+        time.setncatts(TIME_ATTRS)
+        particle = nc.createVariable("particle", "i4", ("particle",), fill_value=False)
+        particle.setncatts(_PARTICLE_ATTRS)
+        particle[:] = np.arange(n, dtype=np.int32)
+        for name, kind, attrs in _frame_variables(periodic_y):
+            fill = np.nan if kind == "f8" else False  # as xarray writes floats: NaN fill
+            var = nc.createVariable(name, kind, ("time", "particle"), zlib=True, complevel=4,
+                                    chunksizes=(1, n), fill_value=fill)
+            var.setncatts(attrs)
+        for name, values, attrs in (("radius", initial.radius, quantities.attrs("radius")),
+                                    ("surface_potential", initial.surface_potential,
+                                     quantities.attrs("surface_potential"))):
+            var = nc.createVariable(name, "f8", ("particle",), zlib=True, complevel=4, fill_value=np.nan)
+            var.setncatts(attrs)
+            var[:] = values
+        var = nc.createVariable("bond_time", "f8", ("particle",), zlib=True, complevel=4, fill_value=np.nan)
+        var.setncatts(_BOND_TIME_ATTRS)
+
+    def write(self, k: int, t: float, frame: dict) -> None:
+        """Frame k at time t (s): ``frame`` maps each per-frame variable to its (N,) values."""
+        self.nc["time"][k] = t
+        for name in self.names:
+            self.nc[name][k, :] = frame[name]
+
+    def sync(self) -> None:
+        """Flush the frames written so far to disk (before a checkpoint that counts them)."""
+        self.nc.sync()
+
+    def close(self, traj: Trajectory, frames: int) -> Path:
+        """Write the per-particle ``bond_time`` and the global attributes of ``traj``, keep
+        the first ``frames`` frames, and rename the file onto its path."""
+        if self.nc["time"].size != frames:
+            raise RuntimeError(f"{self.partial}: {self.nc['time'].size} frames written, {frames} expected")
+        self.nc["bond_time"][:] = traj.bond_time
+        self.nc.setncatts({k: (np.int64(v) if isinstance(v, (bool, int)) and not isinstance(v, np.generic) else v)
+                           for k, v in global_attributes(traj).items()})
+        self.nc.close()
+        os.replace(self.partial, self.path)
+        return self.path
+
+    def abandon(self) -> None:
+        """Close the partial file and leave it for a resume (the run stopped early)."""
+        if self.nc.isopen():
+            self.nc.sync()
+            self.nc.close()
 
 
 def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:

@@ -208,13 +208,13 @@ class _Progress:
 
 
 def _write_checkpoint(path: Path, digest: str, frame: int, t: float, x, y, label, mobile,
-                      xs, ys, ids, dep, counters, bond_time, img, img_y) -> None:
+                      xs, ys, ids, dep, counters, bond_time, img, img_y, streamed=False) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     with open(tmp, "wb") as handle:
         np.savez(handle, version=CHECKPOINT_VERSION, digest=digest, frame=frame, t=t, x=x, y=y,
                  label=label, mobile=mobile, xs=xs[: frame + 1], ys=ys[: frame + 1], ids=ids[: frame + 1],
                  dep=dep[: frame + 1], counters=counters, bond_time=bond_time, img=img[: frame + 1],
-                 img_y=img_y[: frame + 1])
+                 img_y=img_y[: frame + 1], streamed=streamed)
     os.replace(tmp, path)
 
 
@@ -238,10 +238,27 @@ def _store_frame(k, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, pe
     img_y[k] = np.floor_divide(y, state.box_height) if periodic_y else 0
 
 
+_FRAME_NAMES = ("x", "y", "aggregate_id", "deposited", "image_x", "image_y")
+
+
+def _row(k, xs, ys, ids, dep, img, img_y) -> dict:
+    return dict(zip(_FRAME_NAMES, (xs[k], ys[k], ids[k], dep[k], img[k], img_y[k])))
+
+
+def _frame_writer(output, state, periodic_y: bool, resume: bool = False):
+    from claysed.engine.output import FrameWriter  # output imports this module
+
+    writer = FrameWriter(output, state, periodic_y, resume=resume)
+    if resume and writer.nc["time"].size == 0:
+        raise ConfigError(f"the partial trajectory {str(writer.partial)!r} of the checkpoint is missing or empty; "
+                          "delete the checkpoint to start over")
+    return writer
+
+
 def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume: bool = False,
              progress: bool = True, max_steps_per_frame: int = 2_000_000_000,
              threads: int = 1, initial: Continuation | None = None,
-             thermal_energy_scale: float = 1.0) -> Trajectory:
+             thermal_energy_scale: float = 1.0, output: str | Path | None = None) -> Trajectory:
     """Run the simulation described by ``config``.
 
     Parameters
@@ -268,6 +285,12 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         Brownian mode only, for tests of the zero-temperature limit: multiplies kT in the
         noise and in the barrier's splitting probabilities (the temperature itself, which
         also sets the Debye length, is refused outside 273-373 K).  1 is physics.
+    output : path, optional
+        Write the trajectory file frame by frame (:class:`claysed.engine.output.FrameWriter`:
+        chunked, compressed, renamed onto ``output`` when the run completes; a resumed run
+        writes on into the partial file).  The run then holds one frame, not all: the
+        returned Trajectory has the last frame only.  Without it, every frame is kept and
+        the caller writes the file (:func:`claysed.engine.output.write_netcdf`).
     """
     started = wallclock.perf_counter()
     state = make_initial_state(config) if initial is None else initial.state
@@ -279,12 +302,14 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     times = frame_times(config.numerics.duration, config.numerics.frame_interval)
     if initial is not None:
         times = np.concatenate([initial.times, times[times > initial.times[-1] + 1e-9 * config.numerics.frame_interval]])
-    xs = np.empty((times.size, n))
-    ys = np.empty((times.size, n))
-    ids = np.empty((times.size, n), np.int32)
-    dep = np.empty((times.size, n), np.int8)
-    img = np.zeros((times.size, n), np.int32)
-    img_y = np.zeros((times.size, n), np.int32)
+    streaming = output is not None
+    rows = 1 if streaming else times.size  # streaming: row 0 holds the current frame
+    xs = np.empty((rows, n))
+    ys = np.empty((rows, n))
+    ids = np.empty((rows, n), np.int32)
+    dep = np.empty((rows, n), np.int8)
+    img = np.zeros((rows, n), np.int32)
+    img_y = np.zeros((rows, n), np.int32)
     x = state.x.astype(np.float64).copy()
     y = state.y.astype(np.float64).copy()
     label = np.arange(n, dtype=np.int64)
@@ -294,24 +319,38 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     first = 0
     digest = config_digest(config)
     checkpoint = Path(checkpoint) if checkpoint is not None else None
+    writer = None
     if resume and checkpoint is not None and checkpoint.exists():
         saved = _read_checkpoint(checkpoint, digest)
         first = int(saved["frame"])
+        if bool(saved["streamed"]) != streaming:
+            raise ConfigError(f"checkpoint {str(checkpoint)!r} was written by a run that "
+                              f"{'streamed its frames to a file' if saved['streamed'] else 'kept its frames'}; "
+                              "resume it the same way, or delete it to start over")
         x, y, label, mobile = saved["x"], saved["y"], saved["label"], saved["mobile"].astype(np.bool_)
-        xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
-        ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
-        img[: first + 1], img_y[: first + 1] = saved["img"], saved["img_y"]
+        if streaming:  # the frames are in the partial file, synced before the checkpoint
+            writer = _frame_writer(output, state, periodic_y, resume=True)
+        else:
+            xs[: first + 1], ys[: first + 1] = saved["xs"], saved["ys"]
+            ids[: first + 1], dep[: first + 1] = saved["ids"], saved["dep"]
+            img[: first + 1], img_y[: first + 1] = saved["img"], saved["img_y"]
         counters[: saved["counters"].size] = saved["counters"]
         bond_time = saved["bond_time"]
         log.info("resumed from %s at t = %.6g s", checkpoint, times[first])
     elif initial is not None:
         first = initial.times.size - 1
-        xs[: first + 1], ys[: first + 1], ids[: first + 1] = initial.x, initial.y, initial.aggregate_id
-        dep[: first + 1], img[: first + 1] = initial.deposited, initial.image_x
+        frames = (initial.x, initial.y, initial.aggregate_id, initial.deposited, initial.image_x,
+                  initial.image_y if initial.image_y is not None else np.zeros(initial.x.shape, np.int32))
+        if streaming:
+            writer = _frame_writer(output, state, periodic_y)
+            for k in range(first + 1):
+                writer.write(k, float(times[k]), dict(zip(_FRAME_NAMES, (a[k] for a in frames))))
+        else:
+            for target, values in zip((xs, ys, ids, dep, img, img_y), frames):
+                target[: first + 1] = values
         x = initial.x[-1] + initial.image_x[-1] * state.box_width
         y = initial.y[-1].astype(np.float64).copy()
         if initial.image_y is not None:
-            img_y[: first + 1] = initial.image_y
             y = y + initial.image_y[-1] * state.box_height
         label = initial.aggregate_id[-1].astype(np.int64)
         mobile = initial.deposited[-1] == 0  # every member of a cluster carries its root's flag
@@ -320,6 +359,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
         log.info("continuing from t = %.6g s", times[first])
     else:
         _store_frame(0, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y)
+        if streaming:
+            writer = _frame_writer(output, state, periodic_y)
+            writer.write(0, float(times[0]), _row(0, xs, ys, ids, dep, img, img_y))
     params, bodies, work, debye = _setup(config, state, x, y, label, mobile, bond_time, thermal_energy_scale)
     integrator = brownian.advance if config.physics.brownian else heun.advance
     fault = np.zeros(5)
@@ -327,25 +369,37 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     bar = _Progress(float(times[-1]), progress)
     bar.update(float(times[first]), "")
     last_checkpoint = wallclock.perf_counter()
+    done = False
     try:
         for k in range(first + 1, times.size):
             status, _ = integrator(bodies, params, work, float(times[k - 1]), float(times[k]),
                                      max_steps_per_frame, counters, fault, bounds)
             if status != faults.OK:
                 _raise_fault(status, fault)
-            _store_frame(k, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y)
+            row = 0 if streaming else k
+            _store_frame(row, x, y, label, mobile, xs, ys, ids, dep, img, img_y, state, periodic, periodic_y)
+            if streaming:
+                writer.write(k, float(times[k]), _row(0, xs, ys, ids, dep, img, img_y))
             clusters = np.unique(label).size
             bar.update(float(times[k]), f"{clusters} clusters, {int(counters[0])} steps")
             if checkpoint is not None and wallclock.perf_counter() - last_checkpoint > config.numerics.checkpoint_interval:
+                if streaming:
+                    writer.sync()  # the checkpoint counts the frames on disk
                 _write_checkpoint(checkpoint, digest, k, float(times[k]), x, y, label, mobile, xs, ys, ids, dep,
-                                  counters, bond_time, img, img_y)
+                                  counters, bond_time, img, img_y, streaming)
                 last_checkpoint = wallclock.perf_counter()
+        done = True
     finally:
         bar.close()
-    if checkpoint is not None and checkpoint.exists():
-        checkpoint.unlink()
+        if writer is not None and not done:
+            writer.abandon()  # the partial file stays for --resume
     names = engine_state.COUNTER_NAMES
-    return Trajectory(config, state, times, xs, ys, ids, dep, bond_time, dict(zip(names, map(int, counters))), debye,
-                      wallclock.perf_counter() - started,
+    traj = Trajectory(config, state, times[-1:] if streaming else times, xs, ys, ids, dep, bond_time,
+                      dict(zip(names, map(int, counters))), debye, wallclock.perf_counter() - started,
                       inner_gap=params.inner_gap if config.physics.brownian else math.nan, image_x=img,
                       image_y=img_y if periodic_y else None)
+    if streaming:
+        writer.close(traj, times.size)
+    if checkpoint is not None and checkpoint.exists():
+        checkpoint.unlink()
+    return traj
