@@ -14,8 +14,8 @@ child process:
   (initial state, inner-gap choice, first neighbour list).  The 7 s run is extrapolated
   as 7 s / dt steps at that cost.  With 2 threads the CPU time counts both threads.
 * **memory**: peak resident set size of the child minus its own RSS after importing and
-  compiling (a 50-particle run first), less the stored frames (the trajectory, which the
-  target excludes), per particle.
+  compiling (a 50-particle run first), less the one frame the run holds (the runs stream
+  their frames to a file, ``simulate(output=...)``), per particle.
 
 Prints the machine load (1-minute average) with each line.  Never asserts.
 """
@@ -54,14 +54,19 @@ def child(n: int, threads: int, short: int, dt: float, skin: float) -> None:
     """One measurement, printed as JSON (runs in its own process)."""
     from claysed.engine import simulate
 
-    simulate(_config(50, 5), progress=False)  # compile and load everything first
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:  # compile and load everything first, netCDF4 too
+        simulate(_config(50, 5), progress=False, output=os.path.join(tmp, "t.nc"))
     baseline = _rss_kib()
     out = {"n": n, "threads": threads, "short": short}
+
     for key, steps in (("a", short), ("b", 2 * short)):
         cfg = _config(n, steps, dt, skin)
-        cpu, wall = time.process_time(), time.perf_counter()
-        traj = simulate(cfg, progress=False, threads=threads)
-        out[f"cpu_{key}"], out[f"wall_{key}"] = time.process_time() - cpu, time.perf_counter() - wall
+        with tempfile.TemporaryDirectory() as tmp:  # frames streamed to the file: one in memory
+            cpu, wall = time.process_time(), time.perf_counter()
+            traj = simulate(cfg, progress=False, threads=threads, output=os.path.join(tmp, "t.nc"))
+            out[f"cpu_{key}"], out[f"wall_{key}"] = time.process_time() - cpu, time.perf_counter() - wall
         out[f"steps_{key}"] = traj.counters["steps"]
         out[f"rebuilds_{key}"] = traj.counters["neighbour_rebuilds"]
         out["frames_bytes"] = sum(getattr(traj, a).nbytes for a in ("x", "y", "aggregate_id", "deposited", "image_x"))
