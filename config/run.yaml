@@ -60,7 +60,7 @@ domain:
   aspect_ratio: 2.0
   box_width: null
   box_height: null
-  # Side walls: periodic | wall.  Top: open | wall.
+  # Side walls: periodic | wall.  Top: open | wall | periodic (y wraps: no floor, Brownian mode only).
   side_boundary: periodic
   top_boundary: open
 
