@@ -29,7 +29,7 @@ from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, 
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
-from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, uniforms4
+from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, uniforms4
 from claysed.engine.state import (C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS,
                                   C_TRAP_BONDS, C_TRAP_ESCAPES, C_TRAP_FALLS)
 from claysed.engine.traps import FATE_ESCAPE, FATE_FALL, NO_WELL, add_trap, merge_cores, split, well_of
@@ -39,18 +39,33 @@ from claysed.engine.walls import enforce_walls, external_forces
 @numba.njit(cache=True)
 def _cluster_kicks(b, p, r, q, dt, step, singletons):
     """Per mobile cluster root c: translation (q.cfx, q.cfy, m) and rotation q.ctq (rad)
-    of one Euler-Maruyama step from the net force and torque in r."""
-    for c in range(b.x.size):
-        if b.label[c] != c or not b.mobile[c]:
+    of one Euler-Maruyama step from the net force and torque in r.  Clusters 2k and 2k + 1
+    share the Philox block k of the motion stream (rng.normal_pair), so it is drawn once
+    for both, with the same bits as two normal_pair calls."""
+    n = b.x.size
+    for k in range((n + 1) // 2):
+        c0 = 2 * k
+        need0 = b.label[c0] == c0 and b.mobile[c0]
+        need1 = c0 + 1 < n and b.label[c0 + 1] == c0 + 1 and b.mobile[c0 + 1]
+        if not (need0 or need1):
             continue
-        n1, n2 = normal_pair(p.seed, step, c, STREAM_MOTION)
-        s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
-        q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
-        q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
-        q.ctq[c] = 0.0
-        if not singletons:  # a sphere's own turn moves nothing
-            n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
-            q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
+        if need0 and need1:
+            g0, g1, g2, g3 = normals4(p.seed, step, k, STREAM_MOTION)
+        else:
+            g0, g1 = normal_pair(p.seed, step, c0 if need0 else c0 + 1, STREAM_MOTION)
+            g2, g3 = g0, g1
+        for m in range(2):
+            c = c0 + m
+            if not (need0 if m == 0 else need1):
+                continue
+            n1, n2 = (g0, g1) if m == 0 else (g2, g3)
+            s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
+            q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
+            q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
+            q.ctq[c] = 0.0
+            if not singletons:  # a sphere's own turn moves nothing
+                n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
+                q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
 
 
 @numba.njit(cache=True)
@@ -77,7 +92,7 @@ def brownian_move(b, p, w, dt, step, singletons):
 @numba.njit(cache=True)
 def _gap(x, y, radius, i, j, p):
     dx = min_image(x[j] - x[i], p.box_w, p.periodic)
-    dy = y[j] - y[i]
+    dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
     return math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j]
 
 
@@ -182,7 +197,7 @@ def release_traps(b, p, w, t, counters, fault):
 
 
 @numba.njit(cache=True)
-def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic):
+def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y):
     """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
     ends below ``reach``: the only pairs that may have reached the inner gap (one pass
     over plain arrays; the decisions then look at these few)."""
@@ -194,8 +209,11 @@ def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic)
             if label[i] == label[j] or not (mobile[label[i]] or mobile[label[j]]):
                 continue
             dx = min_image(x[j] - x[i], box_w, periodic)
-            dy = y[j] - y[i]
-            if math.sqrt(dx * dx + dy * dy) - radius[i] - radius[j] < reach:
+            dy = min_image(y[j] - y[i], box_h, periodic_y)
+            dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
+            if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
+                continue
+            if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
                 out[count] = t
                 count += 1
     return out[:count]
@@ -208,13 +226,14 @@ def _decide(b, p, w, i, j, t, dt, step, counters, fault):
     probabilities of :mod:`claysed.engine.barrier` and :mod:`claysed.engine.traps`.
     Returns (status, bonded)."""
     u = uniforms4(p.seed, step, i * b.x.size + j, STREAM_DECISION)
-    well = _well(b, p, w, i, j) if p.bonding else NO_WELL
+    well = _well(b, p, w, i, j) if p.bonding and not p.stick_at_contact else NO_WELL
     diffusion = p.kT * (w.rig.mobility[i] + w.rig.mobility[j])
     if well[0] > 0.0 and well[2] > dt * diffusion:
         if u[0] < well[1]:
             _trap(b, p, w, i, j, t, well, -well[2] / diffusion * math.log(u[2]), u[3], counters)
             return OK, True
-    elif u[0] < (_capture_probability(b, p, w, i, j) if p.bonding else 0.0):
+    elif u[0] < (0.0 if not p.bonding else 1.0 if p.stick_at_contact else _capture_probability(b, p, w, i, j)):
+        # (physics.sticking: contact is diffusion-limited: every pair that reaches h_q bonds)
         return _capture(b, p, w, i, j, t, counters, fault), True
     _escape(b, p, i, j, C_BARRIER_ESCAPES, counters)
     return OK, False
@@ -227,7 +246,7 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
     Returns (status, any bond made)."""
     bonded = False
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, p.inner_gap + p.release_gap,
-                       p.box_w, p.periodic)
+                       p.box_w, p.periodic, p.box_h, p.periodic_y)
     for k in near:
         i, j = pair_of(nl.start, nl.idx, k)
         if b.label[i] == b.label[j]:  # merged by an earlier decision of this step
@@ -239,6 +258,21 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault):
             return status, bonded
         bonded = bonded or made
     return OK, bonded
+
+
+@numba.njit(cache=True)
+def step_size(b, p, r, t, t_end):
+    """The step (s): ``dt_brownian``, or with ``brownian_displacement`` the step in which
+    the most mobile cluster (smallest summed drag) moves that far rms per axis, at most
+    ``dt_brownian``; cut to end exactly at ``t_end``."""
+    dt = p.dt_brownian
+    if p.brownian_displacement > 0.0:
+        zeta_min = np.inf
+        for c in range(b.x.size):
+            if b.label[c] == c and b.mobile[c]:
+                zeta_min = min(zeta_min, r.czeta[c])
+        dt = min(dt, p.brownian_displacement**2 * zeta_min / (2.0 * p.kT))
+    return dt if t_end - t > 1.000001 * dt else t_end - t
 
 
 @numba.njit(cache=True)
@@ -268,7 +302,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if status != OK:
             return status, t
         cluster_velocities(b, b.x, b.y, r, singletons)
-        dt = p.dt_brownian if t_end - t > 1.000001 * p.dt_brownian else t_end - t
+        dt = step_size(b, p, r, t, t_end)
         step = counters[C_STEPS]
         w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions
         w.yp[:] = b.y
@@ -284,6 +318,6 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
             return status, t
         if captured:
             singletons, stale = False, True
-        status = check_domain(b.x, b.y, p.box_h, t, fault)
+        status = check_domain(b.x, b.y, np.inf if p.periodic_y else p.box_h, t, fault)
         if status != OK:
             return status, t
