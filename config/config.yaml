@@ -109,6 +109,11 @@ simulation:
     double_layer_prefactor_scale: 1.0
     # Brownian motion (docs/engine.md, "Brownian mode"); false is the paper's model.
     brownian: false
+    # Hydrodynamics beyond free draining (docs/engine.md): lubrication "none" | "honig"
+    # (Honig factor along each pair's line of centres); cluster_hydrodynamics
+    # "free_draining" | "kirkwood_riseman" (Rotne-Prager interactions within a cluster).
+    lubrication: none
+    cluster_hydrodynamics: free_draining
   particles:
     # 700 particles as in the paper.  Fewer run faster but give fewer aggregates per run.
     num_particles: 700

@@ -37,6 +37,10 @@ physics:
   born_stiffness: 100.0
   # Scales the double-layer prefactor only; 1 is the physics (docs/physics-notes.md).
   double_layer_prefactor_scale: 1.0
+  # Hydrodynamics beyond free draining (docs/engine.md): lubrication none | honig;
+  # cluster_hydrodynamics free_draining | kirkwood_riseman.
+  lubrication: none
+  cluster_hydrodynamics: free_draining
 
 particles:
   # 700 particles as in the paper; fewer run faster but give fewer aggregates.

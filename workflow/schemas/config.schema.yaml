@@ -160,6 +160,8 @@ properties:
           born_stiffness: {description: "Born wall stiffness [N m-1]", type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 100.0}
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}
           brownian: {description: "Brownian motion of every mobile cluster at the temperature (docs/engine.md)", type: boolean, default: false}
+          lubrication: {description: "pair lubrication along lines of centres: none (free draining) or honig (docs/engine.md)", type: string, enum: [none, honig], default: none}
+          cluster_hydrodynamics: {description: "rigid-cluster drag: free_draining or kirkwood_riseman (Rotne-Prager interactions; docs/engine.md)", type: string, enum: [free_draining, kirkwood_riseman], default: free_draining}
         additionalProperties: false
       particles:
         type: object

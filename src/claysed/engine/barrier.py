@@ -14,7 +14,8 @@ centres, and by the strong Markov property its fate is the splitting probability
 of reaching the capture gap h_a (the primary minimum) before the release gap h_out.  A
 captured pair falls into its primary minimum and bonds; an escaped one is put at h_out
 (state.RELEASE_FACTOR h_q).
-D is constant (free draining) and cancels.  Exact when the step resolves the motion
+D is constant in free draining and cancels; with lubrication D(h) = (D1 + D2)/beta(h) and
+g carries beta(h) (the same factor the Brownian step uses, :mod:`claysed.engine.hydro`).  Exact when the step resolves the motion
 outside h_q and the excursion inside is short against the step (no well inside h_q:
 :func:`check_inner_zone` refuses a run otherwise).
 """
@@ -26,6 +27,7 @@ import math
 import numba
 import numpy as np
 
+from claysed.engine.hydro import lubrication_beta
 from claysed.engine.laws import net_pair_energy, net_pair_force
 from claysed.engine.state import RELEASE_FACTOR
 
@@ -34,13 +36,16 @@ _NODES = 192  # quadrature nodes per segment ([h_a, h_q] and [h_q, h_out]), geom
 
 @numba.njit(cache=True)
 def _log_integral(lo, hi, rsum, r1, r2, psi1, psi2, p, shift):
-    """log of int_lo^hi exp(U/kT - shift) / (rsum + h) dh by the trapezoid rule on a
+    """log of int_lo^hi exp(U/kT - shift) beta(h) / (rsum + h) dh (beta = 1 without
+    lubrication) by the trapezoid rule on a
     geometric grid (dense where U varies fastest, near contact)."""
     ratio = (hi / lo) ** (1.0 / (_NODES - 1))
     total, h_prev, f_prev = 0.0, lo, 0.0
     for k in range(_NODES):
         h = lo * ratio**k if k < _NODES - 1 else hi
         f = math.exp(net_pair_energy(h, r1, r2, psi1, psi2, p) / p.kT - shift) / (rsum + h)
+        if p.lubrication:  # D(h) = (D1 + D2) / beta(h): g carries beta
+            f *= lubrication_beta(h, r1, r2, p.cutoff)
         if k > 0:
             total += 0.5 * (f + f_prev) * (h - h_prev)
         h_prev, f_prev = h, f

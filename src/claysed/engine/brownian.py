@@ -26,6 +26,7 @@ from claysed.engine.barrier import capture_probability
 from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
 from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, cluster_velocities, merge_clusters
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
+from claysed.engine.hydro import begin, kirkwood_riseman_noise, lubricate_kicks, lubrication_beta
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.pairs import pair_forces
 from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, uniforms4
@@ -41,6 +42,12 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons):
         if b.label[c] != c or not b.mobile[c]:
             continue
         n1, n2 = normal_pair(p.seed, step, c, STREAM_MOTION)
+        if r.hon[0] and not singletons and r.hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
+            ex, ey, eth = kirkwood_riseman_noise(r, c, p.kT, dt, n1, n2, normal_pair(p.seed, step, c, STREAM_ROTATION)[0])
+            q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + ex
+            q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + ey
+            q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + eth
+            continue
         s = math.sqrt(2.0 * p.kT * dt / r.czeta[c])
         q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
         q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
@@ -51,11 +58,14 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons):
 
 
 @numba.njit(cache=True)
-def brownian_move(b, p, w, dt, step, singletons):
-    """Move every mobile cluster rigidly by its kick (a sphere's own turn moves nothing),
+def brownian_move(b, p, w, nl, dt, step, singletons):
+    """Move every mobile cluster rigidly by its kick (a sphere's own turn moves nothing;
+    with lubrication, corrected pair by pair: :func:`claysed.engine.hydro.lubricate_kicks`),
     then reflect the clusters that crossed a wall."""
     r, q = w.rig, w.rig_p
     _cluster_kicks(b, p, r, q, dt, step, singletons)
+    if p.lubrication:
+        lubricate_kicks(b, p, w, nl, dt, singletons)
     for i in range(b.x.size):
         c = b.label[i]
         if not b.mobile[c]:
@@ -83,7 +93,8 @@ def _entered(x, y, x0, y0, radius, mobility, i, j, dt, step, p):
     """Did the pair reach the inner gap during the step (from x0, y0 to x, y)?  Yes if its
     gap ends inside; if it starts and ends outside, with the Brownian-bridge probability
     exp(-(g0 - h_q)(g1 - h_q) / (D dt)) that the path dipped inside between (D: the pair's
-    relative diffusivity along the line of centres, kT times the summed mobilities).
+    relative diffusivity along the line of centres, kT times the summed mobilities, over
+    the Honig factor at the inner gap with lubrication).
     Random numbers are drawn only for pairs that may have entered.  (Arrays, not the
     records: this runs for every candidate pair of every step.)"""
     g1 = _gap(x, y, radius, i, j, p)
@@ -93,6 +104,8 @@ def _entered(x, y, x0, y0, radius, mobility, i, j, dt, step, p):
     if g0 < p.inner_gap:  # left the zone during the step (after a release): no entry
         return False
     diffusion = p.kT * (mobility[i] + mobility[j]) * dt
+    if p.lubrication:  # the diffusivity where the path crosses: D(h_q) = (D_i + D_j) / beta(h_q)
+        diffusion /= lubrication_beta(p.inner_gap, radius[i], radius[j], p.cutoff)
     exponent = (g0 - p.inner_gap) * (g1 - p.inner_gap) / diffusion if diffusion > 0.0 else np.inf
     return exponent < 40.0 and uniforms4(p.seed, step, i * x.size + j, STREAM_DECISION)[1] < math.exp(-exponent)
 
@@ -181,6 +194,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     The step index of the random numbers is counters[C_STEPS], carried by checkpoints."""
     r, half_skin_sq = w.rig, (0.5 * p.skin) ** 2
     singletons = all_single(b.label)
+    begin(w, p)
     nl = neighbour_list(b, p)
     counters[C_REBUILDS] += 1
     steps, stale = 0, False
@@ -205,7 +219,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         step = counters[C_STEPS]
         w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions
         w.yp[:] = b.y
-        brownian_move(b, p, w, dt, step, singletons)
+        brownian_move(b, p, w, nl, dt, step, singletons)
         t = t + dt if dt < t_end - t else t_end
         steps += 1
         counters[C_STEPS] += 1

@@ -5,6 +5,12 @@ members' Stokes drags, its rotational drag about the drag centre is
 sum(zeta_i rho_i^2 + pi mu d_i^3).  A cluster is indexed by its label (lowest member);
 ``singletons`` (no bonds yet) selects the cheap paths, which give the same bits as the
 general formulas with each particle its own drag centre.
+
+With ``physics.cluster_hydrodynamics: kirkwood_riseman`` a cluster of two or more members
+moves with its Kirkwood-Riseman mobility instead (:mod:`claysed.engine.hydro`): its drag
+centre is then its centre of mobility, and its rates are turned from force and torque by
+that tensor, kept in the same effective-force form (velocity cfx / czeta, angular velocity
+ctq / cxi), so the moves below are unchanged.
 """
 
 from __future__ import annotations
@@ -13,6 +19,7 @@ import math
 
 import numba
 
+from claysed.engine.hydro import kirkwood_riseman_geometry, kirkwood_riseman_rates
 from claysed.engine.neighbours import min_image
 
 
@@ -68,6 +75,8 @@ def cluster_geometry(b, x, y, r, singletons):
         # arm of any of them about the drag centre is at most |rho_i|
         rx, ry = x[i] - cx[c], y[i] - cy[c]
         r.mobility[i] = 1.0 / czeta[c] + (rx * rx + ry * ry) / cxi[c] if b.mobile[c] else 0.0
+    if r.hon[0]:
+        kirkwood_riseman_geometry(b, x, y, r)
 
 
 @numba.njit(cache=True)
@@ -90,6 +99,8 @@ def cluster_velocities(b, x, y, r, singletons):
             cfx[c] += fx[i]
             cfy[c] += fy[i]
             ctq[c] += (x[i] - cx[c]) * fy[i] - (y[i] - cy[c]) * fx[i]
+        if r.hon[0]:
+            kirkwood_riseman_rates(b, r)
     member_velocities(b, x, y, r, cfx, cfy, ctq, r.vx, r.vy, singletons)
 
 

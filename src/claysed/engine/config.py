@@ -46,6 +46,12 @@ class Physics:
     # Brownian motion of every mobile cluster at `temperature` (docs/engine.md, "Brownian
     # mode"). False: the paper's deterministic model.
     brownian: bool = False
+    # Hydrodynamics beyond free draining (docs/engine.md, "Hydrodynamics beyond free
+    # draining"): "honig" divides each pair's relative mobility along its line of centres
+    # by the Honig-Roebersen-Wiersema factor; "kirkwood_riseman" gives rigid clusters the
+    # Rotne-Prager mobility of their members.  The defaults are the paper's free draining.
+    lubrication: str = "none"  # none | honig
+    cluster_hydrodynamics: str = "free_draining"  # free_draining | kirkwood_riseman
 
 
 @dataclass(frozen=True)
@@ -158,6 +164,8 @@ _RANGES: dict[str, tuple[float, float, bool]] = {
 _CHOICES: dict[str, tuple[str, ...]] = {
     "physics.double_layer_model": ("hhf", "paper_eq1", "lsa", "none"),
     "physics.van_der_waals_model": ("hamaker", "paper_eq2", "none"),
+    "physics.lubrication": ("none", "honig"),
+    "physics.cluster_hydrodynamics": ("free_draining", "kirkwood_riseman"),
     "particles.diameter_distribution": ("uniform", "loguniform"),
     "particles.placement": ("jittered_lattice", "lattice", "random"),
     "domain.side_boundary": ("periodic", "wall"),

@@ -19,6 +19,7 @@ from claysed.engine.clusters import all_single, cluster_geometry, cluster_veloci
 from claysed.engine.euler import euler_clusters, euler_singletons
 from claysed.engine.faults import (FAULT_BORN_PENETRATION, FAULT_STEP_COLLAPSE, FAULT_STEP_LIMIT, NO_PARTICLE, OK,
                                    WALL_FLOOR, check_domain, check_finite, record)
+from claysed.engine.hydro import begin, lubricate
 from claysed.engine.neighbours import max_displacement_sq, min_image, neighbour_list
 from claysed.engine.pairs import pair_forces
 from claysed.engine.state import C_CORRECTOR_REJECTED, C_DISP_LIMITED, C_REBUILDS, C_STEPS, C_STIFF_LIMITED
@@ -143,6 +144,8 @@ def heun_step(b, p, w, nl, dt, singletons, bounds):
     external_forces(b, q.fx, q.fy)
     pair_forces(b, xp, yp, q.mobility, nl, p, q.fx, q.fy, nl.capture_p, bounds, True)
     cluster_velocities(b, xp, yp, q, singletons)
+    if p.lubrication:
+        lubricate(b, xp, yp, q, nl, p, singletons)
     _average_rates(b, r, q)
     member_velocities(b, b.x, b.y, r, q.cfx, q.cfy, q.ctq, q.vx, q.vy, singletons)
     dt_corrector, ci, cj, cgap = displacement_limit(b, b.x, b.y, nl, q.vx, q.vy, p)
@@ -162,6 +165,9 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
     if status != OK:
         return 0.0, status
     cluster_velocities(b, b.x, b.y, w.rig, singletons)
+    if p.lubrication:
+        lubricate(b, b.x, b.y, w.rig, nl, p, singletons)
+        member_velocities(b, b.x, b.y, w.rig, w.rig.cfx, w.rig.cfy, w.rig.ctq, w.rig.vx, w.rig.vy, singletons)
     if p.dt_fixed > 0.0:
         dt = min(p.dt_fixed, t_end - t)
         euler_clusters(b, p, w.rig, w.push, dt, singletons)
@@ -187,6 +193,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     serial); the result does not depend on it.  Returns (status, time reached)."""
     r, fixed, half_skin_sq = w.rig, p.dt_fixed > 0.0, (0.5 * p.skin) ** 2
     singletons = all_single(b.label)  # no bonds yet: the cheap paths of the cluster kernels
+    begin(w, p)
     nl = neighbour_list(b, p)
     counters[C_REBUILDS] += 1
     steps, stale, mobility_ok, moved_sq = 0, False, False, -1.0
@@ -197,7 +204,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
             nl, stale = neighbour_list(b, p), False
             counters[C_REBUILDS] += 1
         moved_sq = -1.0
-        fused = fixed and singletons  # explicit Euler of single particles: one fused pass
+        fused = fixed and singletons and not p.lubrication  # explicit Euler of single particles: one fused pass
         if not (fused and mobility_ok):  # singletons in fixed-step mode: mobility changes only on deposition
             cluster_geometry(b, b.x, b.y, r, singletons)
             mobility_ok = fused

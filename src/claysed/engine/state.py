@@ -55,6 +55,8 @@ class Params(NamedTuple):
     dt_brownian: float  # s, the Euler-Maruyama step
     inner_gap: float  # m, pairs closer than this feel no explicit force (-inf: deterministic)
     release_gap: float  # m, where a pair that escaped the inner zone is put
+    lubrication: bool  # Honig lubrication along lines of centres (claysed.engine.hydro)
+    cluster_hydro: bool  # Kirkwood-Riseman mobility of rigid clusters (claysed.engine.hydro)
 
 
 class Bodies(NamedTuple):
@@ -89,10 +91,18 @@ class Rigid(NamedTuple):
     ctq: np.ndarray  # N m, net torque about the drag centre
     vx: np.ndarray  # m/s, per particle velocity
     vy: np.ndarray  # m/s
+    # Kirkwood-Riseman cluster mobility (claysed.engine.hydro), per cluster at its label:
+    hon: np.ndarray  # bool[1], on (set by hydro.begin from Params.cluster_hydro)
+    hsig: np.ndarray  # int64[n, 3], members' count, index sum, squared-index sum when stored (-1: none)
+    href: np.ndarray  # int64[n], the reference member that carries the orientation
+    hbody: np.ndarray  # float64[n, 8], Mxx, Mxy, Myy, Mrr, centre of mobility and reference member from the label member, stored frame
+    hlab: np.ndarray  # float64[n, 4], Mxx, Mxy, Myy (m/(N s)), Mrr (1/(N m s)) in the lab frame now
 
 
 def new_rigid(n: int) -> Rigid:
-    return Rigid(*(np.empty(n) for _ in Rigid._fields))
+    plain = [np.empty(n) for _ in range(len(Rigid._fields) - 5)]
+    return Rigid(*plain, np.zeros(1, np.bool_), np.full((n, 3), -1, np.int64), np.zeros(n, np.int64),
+                 np.zeros((n, 8)), np.zeros((n, 4)))
 
 
 # counters (int64 array) accumulated by the integrators
@@ -144,6 +154,8 @@ def make_params(config, box_width: float, box_height: float, inner_gap: float = 
         dt_brownian=float(nu.brownian_time_step),
         inner_gap=float(inner_gap),
         release_gap=RELEASE_FACTOR * float(inner_gap) if math.isfinite(inner_gap) else -math.inf,
+        lubrication=ph.lubrication == "honig",
+        cluster_hydro=ph.cluster_hydrodynamics == "kirkwood_riseman",
     )
 
 

@@ -1,0 +1,451 @@
+"""Hydrodynamics beyond free draining: Honig pair lubrication and Kirkwood-Riseman clusters.
+
+Two options, both off by default (docs/engine.md, "Hydrodynamics beyond free draining"):
+
+* ``physics.lubrication: honig`` (``p.lubrication``).  The relative mobility of two
+  clusters along the line of centres of a listed pair (i, j) is divided by the Honig factor
+  beta(h) of :func:`claysed.hydrodynamics.honig_beta`, tapered to 1 over the last
+  ``1 - TAPER_START`` of the interaction cutoff (:func:`lubrication_beta`); the tangential
+  motion stays free draining.  Each pair is a dashpot along its line of centres that takes
+  away the fraction 1 - 1/beta of the pair's relative normal velocity, pair after pair in
+  list order (one Gauss-Seidel sweep): exact for two bodies, a superposition for more.
+  Deterministic mode: :func:`lubricate` after the rigid-body velocities.  Brownian mode:
+  :func:`lubricate_kicks` scales the drift by 1/beta and the noise by 1/sqrt(beta) and adds
+  the divergence drift kT dM/dr, so that the pair diffuses with D(h) = (D1 + D2)/beta along
+  its line of centres and its equilibrium stays Boltzmann.
+* ``physics.cluster_hydrodynamics: kirkwood_riseman`` (``r.hon[0]``).  A rigid cluster's
+  3x3 in-plane mobility (translation x, y; rotation z) from the Rotne-Prager-Yamakawa
+  interactions of its members (:func:`cluster_mobility`), computed when the cluster's
+  membership changes and at the start of every integrator call, stored in the frame of that
+  moment and rotated with the cluster.  Its reference point is the cluster's centre of
+  mobility, where translation and rotation decouple, so the rigid-body kernels of
+  :mod:`claysed.engine.clusters` keep working with the velocities it gives.
+
+Rates are kept in the engine's "effective force" form: a cluster's velocity is
+``(cfx / czeta, cfy / czeta)`` and its angular velocity ``ctq / cxi`` (free-draining czeta,
+cxi as scales), so every kernel downstream reads the corrected rates unchanged.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from claysed.engine.neighbours import min_image
+from claysed.hydrodynamics import honig_beta
+
+# The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
+# the interaction cutoff and the cutoff: beyond the cutoff no pair is listed, and a jump of
+# the mobility there would put a delta function into the divergence drift kT dM/dr.
+TAPER_START = 0.8
+# Relative step of the central difference of 1/beta (the divergence drift).
+_SLOPE_STEP = 1e-4
+
+
+@numba.njit(cache=True)
+def lubrication_beta(gap, r1, r2, cutoff):
+    """The engine's Honig factor (>= 1): honig_beta(gap, r1, r2) up to TAPER_START cutoff,
+    then tapered to 1 at the cutoff."""
+    beta = honig_beta(gap, r1, r2)
+    s = (gap - TAPER_START * cutoff) / ((1.0 - TAPER_START) * cutoff)
+    if s <= 0.0:
+        return beta
+    if s >= 1.0:
+        return 1.0
+    return 1.0 + (beta - 1.0) * (1.0 - s * s * (3.0 - 2.0 * s))
+
+
+@numba.njit(cache=True)
+def inverse_beta_slope(gap, r1, r2, cutoff):
+    """d(1/beta)/dgap (1/m) of :func:`lubrication_beta`, by a central difference."""
+    h = _SLOPE_STEP * max(gap, 1e-11)
+    return (1.0 / lubrication_beta(gap + h, r1, r2, cutoff) - 1.0 / lubrication_beta(gap - h, r1, r2, cutoff)) / (2.0 * h)
+
+
+# ----------------------------------------------------------------------------------------
+# Kirkwood-Riseman mobility of a rigid cluster with Rotne-Prager-Yamakawa interactions
+
+
+@numba.njit(cache=True)
+def _rpy_block(ai, aj, rx, ry, mu):
+    """In-plane 2x2 block (xx, xy, yy) of the Rotne-Prager-Yamakawa mobility of spheres
+    of radii ai, aj whose centres are (rx, ry) apart (Rotne & Prager 1969; unequal radii:
+    Zuk, Wajnryb, Mizerski & Szymczak, J. Fluid Mech. 741, R5, 2014, Eq. 2.3).  Closer than
+    contact, the touching value (the engine's bonded pairs sit nanometres apart)."""
+    dist = math.sqrt(rx * rx + ry * ry)
+    r = max(dist, ai + aj)
+    c = 1.0 / (8.0 * math.pi * mu * r)
+    s = (ai * ai + aj * aj) / (3.0 * r * r)
+    iso, along = c * (1.0 + s), c * (1.0 - 3.0 * s)
+    ux, uy = rx / dist, ry / dist
+    return iso + along * ux * ux, along * ux * uy, iso + along * uy * uy
+
+
+@numba.njit(cache=True)
+def _cholesky_solve(a, rhs):
+    """Solve a X = rhs for symmetric positive definite a (Cholesky, in place on a copy;
+    serial loops, so the bits do not depend on any BLAS threading)."""
+    n = a.shape[0]
+    low = np.zeros((n, n))
+    for j in range(n):
+        s = a[j, j]
+        for k in range(j):
+            s -= low[j, k] * low[j, k]
+        low[j, j] = math.sqrt(s)
+        for i in range(j + 1, n):
+            s = a[i, j]
+            for k in range(j):
+                s -= low[i, k] * low[j, k]
+            low[i, j] = s / low[j, j]
+    x = rhs.copy()
+    for c in range(x.shape[1]):
+        for i in range(n):
+            s = x[i, c]
+            for k in range(i):
+                s -= low[i, k] * x[k, c]
+            x[i, c] = s / low[i, i]
+        for i in range(n - 1, -1, -1):
+            s = x[i, c]
+            for k in range(i + 1, n):
+                s -= low[k, i] * x[k, c]
+            x[i, c] = s / low[i, i]
+    return x
+
+
+@numba.njit(cache=True)
+def cluster_resistance(px, py, radius, mu, ox, oy):
+    """3x3 in-plane resistance (force x, y and torque z against velocity x, y and angular
+    velocity z) about (ox, oy) of a rigid cluster of spheres at (px, py), viscosity mu.
+
+    Kirkwood-Riseman: the members' forces F solve mu_RPY F = u with u_k = U + Omega z x
+    rho_k, so R = A^T mu_RPY^-1 A; plus each sphere's own rotational drag 8 pi mu a^3 (as
+    in free draining).  The spheres' centres lie in a plane and the forces too: the
+    in-plane blocks of the 3-D tensor are the exact restriction (z decouples)."""
+    n = px.size
+    mob = np.empty((2 * n, 2 * n))
+    amat = np.zeros((2 * n, 3))
+    for k in range(n):
+        self_mobility = 1.0 / (6.0 * math.pi * mu * radius[k])
+        mob[2 * k, 2 * k], mob[2 * k, 2 * k + 1] = self_mobility, 0.0
+        mob[2 * k + 1, 2 * k], mob[2 * k + 1, 2 * k + 1] = 0.0, self_mobility
+        for m in range(k + 1, n):
+            bxx, bxy, byy = _rpy_block(radius[k], radius[m], px[m] - px[k], py[m] - py[k], mu)
+            mob[2 * k, 2 * m], mob[2 * k, 2 * m + 1], mob[2 * k + 1, 2 * m], mob[2 * k + 1, 2 * m + 1] = bxx, bxy, bxy, byy
+            mob[2 * m, 2 * k], mob[2 * m, 2 * k + 1], mob[2 * m + 1, 2 * k], mob[2 * m + 1, 2 * k + 1] = bxx, bxy, bxy, byy
+        amat[2 * k, 0], amat[2 * k, 2] = 1.0, -(py[k] - oy)
+        amat[2 * k + 1, 1], amat[2 * k + 1, 2] = 1.0, px[k] - ox
+    forces = _cholesky_solve(mob, amat)
+    res = np.zeros((3, 3))
+    for a in range(3):
+        for c in range(3):
+            for k in range(2 * n):
+                res[a, c] += amat[k, a] * forces[k, c]
+    for k in range(n):
+        res[2, 2] += 8.0 * math.pi * mu * radius[k] ** 3
+    for a in range(3):
+        for c in range(a + 1, 3):
+            res[a, c] = res[c, a] = 0.5 * (res[a, c] + res[c, a])
+    return res
+
+
+@numba.njit(cache=True)
+def _inverse3(a):
+    """Inverse of a 3x3 matrix by cofactors."""
+    inv = np.empty((3, 3))
+    inv[0, 0] = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
+    inv[0, 1] = a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]
+    inv[0, 2] = a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]
+    inv[1, 0] = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
+    inv[1, 1] = a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]
+    inv[1, 2] = a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]
+    inv[2, 0] = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
+    inv[2, 1] = a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]
+    inv[2, 2] = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+    det = a[0, 0] * inv[0, 0] + a[0, 1] * inv[1, 0] + a[0, 2] * inv[2, 0]
+    return inv / det
+
+
+@numba.njit(cache=True)
+def cluster_mobility(px, py, radius, mu):
+    """(Mxx, Mxy, Myy, Mrr, cx, cy): the in-plane mobility of a rigid cluster about its
+    centre of mobility (cx, cy), where the translation-rotation coupling vanishes (one
+    exists for any planar body); translation in m/(N s), rotation in 1/(N m s)."""
+    ox, oy = px.mean(), py.mean()
+    mob = _inverse3(cluster_resistance(px - ox, py - oy, radius, mu, 0.0, 0.0))
+    m = mob[2, 2]
+    dx, dy = -mob[1, 2] / m, mob[0, 2] / m  # z x d = -c / m
+    # about P = O + d: M_P = S M S^T with S = [[1, 0, -dy], [0, 1, dx], [0, 0, 1]]
+    mxx = mob[0, 0] - 2.0 * dy * mob[0, 2] + dy * dy * m
+    myy = mob[1, 1] + 2.0 * dx * mob[1, 2] + dx * dx * m
+    mxy = 0.5 * (mob[0, 1] + mob[1, 0]) + dx * mob[0, 2] - dy * mob[1, 2] - dx * dy * m
+    return mxx, mxy, myy, m, ox + dx, oy + dy
+
+
+# ----------------------------------------------------------------------------------------
+# Per-cluster store (in claysed.engine.state.Rigid): computed in the body frame, rotated
+
+
+@numba.njit(cache=True)
+def begin(w, p):
+    """At the start of an integrator call: switch the cluster mobility on or off and forget
+    every stored tensor, so that they are computed from the positions of this moment (a
+    run resumed at a frame then has the same tensors as one that never stopped)."""
+    for r in (w.rig, w.rig_p):
+        r.hon[0] = p.cluster_hydro
+        r.hsig[:, 0] = -1
+
+
+@numba.njit(cache=True)
+def _members(label):
+    """Members grouped by cluster label: (order, first) with the members of cluster c at
+    order[first[c]:first[c + 1]], in increasing index."""
+    n = label.size
+    first = np.zeros(n + 1, np.int64)
+    for i in range(n):
+        first[label[i] + 1] += 1
+    for c in range(n):
+        first[c + 1] += first[c]
+    fill = first[:-1].copy()
+    order = np.empty(n, np.int64)
+    for i in range(n):
+        order[fill[label[i]]] = i
+        fill[label[i]] += 1
+    return order, first
+
+
+@numba.njit(cache=True)
+def _store(b, x, y, r, c, members, mu):
+    """Compute cluster c's mobility at the members' positions and keep it in the frame of
+    this moment: tensor, centre of mobility and reference member offsets from member c."""
+    mxx, mxy, myy, mrr, px, py = cluster_mobility(x[members], y[members], b.radius[members], mu)
+    far, far_sq = members[0], -1.0
+    for k in members:
+        d_sq = (x[k] - x[c]) ** 2 + (y[k] - y[c]) ** 2
+        if d_sq > far_sq:
+            far, far_sq = k, d_sq
+    r.hbody[c, 0], r.hbody[c, 1], r.hbody[c, 2], r.hbody[c, 3] = mxx, mxy, myy, mrr
+    r.hbody[c, 4], r.hbody[c, 5] = px - x[c], py - y[c]
+    r.hbody[c, 6], r.hbody[c, 7] = x[far] - x[c], y[far] - y[c]
+    r.href[c] = far
+
+
+@numba.njit(cache=True)
+def _lab_frame(b, x, y, r, c):
+    """Cluster c's stored tensor rotated to its present orientation (from its reference
+    member): lab (Mxx, Mxy, Myy, Mrr) into r.hlab[c], the centre of mobility into r.cx, r.cy."""
+    ex, ey = r.hbody[c, 6], r.hbody[c, 7]
+    fx, fy = x[r.href[c]] - x[c], y[r.href[c]] - y[c]
+    norm = math.sqrt((ex * ex + ey * ey) * (fx * fx + fy * fy))
+    cs, sn = (ex * fx + ey * fy) / norm, (ex * fy - ey * fx) / norm
+    mxx, mxy, myy = r.hbody[c, 0], r.hbody[c, 1], r.hbody[c, 2]
+    # R M R^T, R = [[cs, -sn], [sn, cs]]
+    r.hlab[c, 0] = cs * cs * mxx - 2.0 * cs * sn * mxy + sn * sn * myy
+    r.hlab[c, 1] = cs * sn * (mxx - myy) + (cs * cs - sn * sn) * mxy
+    r.hlab[c, 2] = sn * sn * mxx + 2.0 * cs * sn * mxy + cs * cs * myy
+    r.hlab[c, 3] = r.hbody[c, 3]
+    ox, oy = r.hbody[c, 4], r.hbody[c, 5]
+    r.cx[c] = x[c] + cs * ox - sn * oy
+    r.cy[c] = y[c] + sn * ox + cs * oy
+
+
+@numba.njit(cache=True)
+def kirkwood_riseman_geometry(b, x, y, r):
+    """After the free-draining geometry (:func:`claysed.engine.clusters.cluster_geometry`):
+    for every mobile cluster of two or more members, its Kirkwood-Riseman mobility in the
+    lab frame (recomputed when its membership changed), its centre of mobility as the drag
+    centre, and the members' contact-point mobility bounds from that tensor."""
+    order, first = _members(b.label)
+    for c in range(x.size):
+        count = first[c + 1] - first[c]
+        if b.label[c] != c or count < 2 or not b.mobile[c]:
+            r.hsig[c, 0] = 0 if count < 2 else r.hsig[c, 0]
+            continue
+        members = order[first[c]:first[c + 1]]
+        total, squares = 0, 0
+        for k in members:
+            total += k
+            squares += k * k
+        if r.hsig[c, 0] != count or r.hsig[c, 1] != total or r.hsig[c, 2] != squares:
+            _store(b, x, y, r, c, members, b.zeta[c] / (6.0 * math.pi * b.radius[c]))
+            r.hsig[c, 0], r.hsig[c, 1], r.hsig[c, 2] = count, total, squares
+        _lab_frame(b, x, y, r, c)
+        mxx, mxy, myy, mrr = r.hlab[c, 0], r.hlab[c, 1], r.hlab[c, 2], r.hlab[c, 3]
+        for k in members:
+            # largest mobility of member k's centre along any in-plane direction n:
+            # g^T M g, g = (n, rho x n), the top eigenvalue of M_tt + Mrr [rho_y^2, -rho_x rho_y; ., rho_x^2]
+            rx, ry = x[k] - r.cx[c], y[k] - r.cy[c]
+            a, off, d = mxx + mrr * ry * ry, mxy - mrr * rx * ry, myy + mrr * rx * rx
+            r.mobility[k] = 0.5 * (a + d) + math.sqrt(0.25 * (a - d) ** 2 + off * off)
+
+
+@numba.njit(cache=True)
+def kirkwood_riseman_rates(b, r):
+    """Net force and torque (r.cfx, r.cfy, r.ctq about the centre of mobility) of every
+    cluster with a stored tensor turned into its rates, kept in effective-force form."""
+    for c in range(b.x.size):
+        if b.label[c] != c or r.hsig[c, 0] < 2 or not b.mobile[c]:
+            continue
+        fx, fy = r.cfx[c], r.cfy[c]
+        r.cfx[c] = r.czeta[c] * (r.hlab[c, 0] * fx + r.hlab[c, 1] * fy)
+        r.cfy[c] = r.czeta[c] * (r.hlab[c, 1] * fx + r.hlab[c, 2] * fy)
+        r.ctq[c] = r.cxi[c] * r.hlab[c, 3] * r.ctq[c]
+
+
+@numba.njit(cache=True)
+def kirkwood_riseman_noise(r, c, kT, dt, n1, n2, n3):
+    """Brownian displacement (x, y, angle) of cluster c's centre of mobility with
+    covariance 2 kT dt M: the Cholesky factor of the 2x2 translation block times (n1, n2),
+    and sqrt(2 kT dt Mrr) n3 (no coupling about the centre of mobility)."""
+    s = math.sqrt(2.0 * kT * dt)
+    l11 = math.sqrt(r.hlab[c, 0])
+    l21 = r.hlab[c, 1] / l11
+    l22 = math.sqrt(max(r.hlab[c, 2] - l21 * l21, 0.0))
+    return s * l11 * n1, s * (l21 * n1 + l22 * n2), s * math.sqrt(r.hlab[c, 3]) * n3
+
+
+# ----------------------------------------------------------------------------------------
+# Honig lubrication of listed pairs: one sweep of pair dashpots in list order
+
+
+@numba.njit(cache=True)
+def _mobility_times(r, c, fx, fy, tq, kr):
+    """Cluster c's rates (vx, vy, omega) under force (fx, fy) and torque tq about its drag
+    centre: free draining, or its Kirkwood-Riseman tensor when ``kr`` and it has one."""
+    if kr and r.hsig[c, 0] >= 2:
+        return (r.hlab[c, 0] * fx + r.hlab[c, 1] * fy, r.hlab[c, 1] * fx + r.hlab[c, 2] * fy, r.hlab[c, 3] * tq)
+    return fx / r.czeta[c], fy / r.czeta[c], tq / r.cxi[c]
+
+
+@numba.njit(cache=True)
+def _normal_mobility(r, c, rx, ry, nx, ny, kr):
+    """Mobility (m/(N s)) along n of a point at rho = (rx, ry) from cluster c's drag
+    centre, for a force along n there: g^T M g with g = (n, rho x n)."""
+    arm = rx * ny - ry * nx
+    ux, uy, om = _mobility_times(r, c, nx, ny, arm, kr)
+    return ux * nx + uy * ny + om * arm
+
+
+@numba.njit(cache=True)
+def _pair_geometry(b, x, y, r, i, j, p):
+    """(gap, n_x, n_y, lever arms of i and j from their drag centres, their summed normal
+    mobility) of a listed pair; gap = inf when the pair is not lubricated."""
+    dx = min_image(x[j] - x[i], p.box_w, p.periodic)
+    dy = y[j] - y[i]
+    dist = math.sqrt(dx * dx + dy * dy)
+    gap = dist - b.radius[i] - b.radius[j]
+    if gap >= p.cutoff or gap < p.inner_gap:
+        return np.inf, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, dist
+    nx, ny = dx / dist, dy / dist
+    ci, cj = b.label[i], b.label[j]
+    rix, riy, rjx, rjy = x[i] - r.cx[ci], y[i] - r.cy[ci], x[j] - r.cx[cj], y[j] - r.cy[cj]
+    kr = r.hon[0]
+    m = (_normal_mobility(r, ci, rix, riy, nx, ny, kr) if b.mobile[ci] else 0.0) + (
+        _normal_mobility(r, cj, rjx, rjy, nx, ny, kr) if b.mobile[cj] else 0.0)
+    return gap, nx, ny, rix, riy, rjx, rjy, m, dist
+
+
+@numba.njit(cache=True)
+def _push(r, b, c, rx, ry, fx, fy, ux, uy, om):
+    """Add to cluster c's rates (ux, uy, om)[c] those of a force (fx, fy) acting at
+    rho = (rx, ry) from its drag centre (nothing if it is deposited)."""
+    if not b.mobile[c]:
+        return
+    vx, vy, w = _mobility_times(r, c, fx, fy, rx * fy - ry * fx, r.hon[0])
+    ux[c] += vx
+    uy[c] += vy
+    om[c] += w
+
+
+@numba.njit(cache=True)
+def _relative_normal(ux, uy, om, c_i, c_j, rix, riy, rjx, rjy, nx, ny):
+    """n . (v_j - v_i) of the pair's centres for cluster rates (ux, uy, om)."""
+    vix, viy = ux[c_i] - om[c_i] * riy, uy[c_i] + om[c_i] * rix
+    vjx, vjy = ux[c_j] - om[c_j] * rjy, uy[c_j] + om[c_j] * rjx
+    return nx * (vjx - vix) + ny * (vjy - viy)
+
+
+@numba.njit(cache=True)
+def _rates(b, r, scale, singletons):
+    """Per cluster root: (vx, vy, omega) times ``scale`` from the effective-force rates."""
+    n = b.x.size
+    ux, uy, om = np.zeros(n), np.zeros(n), np.zeros(n)
+    for c in range(n):
+        if b.label[c] == c and b.mobile[c]:
+            ux[c] = r.cfx[c] / r.czeta[c] * scale
+            uy[c] = r.cfy[c] / r.czeta[c] * scale
+            om[c] = 0.0 if singletons else r.ctq[c] / r.cxi[c] * scale
+    return ux, uy, om
+
+
+@numba.njit(cache=True)
+def lubricate(b, x, y, r, nl, p, singletons):
+    """Deterministic mode: every listed pair of two clusters with inner_gap <= gap <
+    cutoff, in list order, loses the fraction 1 - 1/beta of its relative normal velocity
+    through an equal and opposite force along its line of centres (each cluster moved by
+    its own mobility).  Rates in r (effective-force form) and the member velocities are
+    updated."""
+    ux, uy, om = _rates(b, r, 1.0, singletons)
+    start, idx, label = nl.start, nl.idx, b.label
+    for i in range(x.size):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            ci, cj = label[i], label[j]
+            if ci == cj or not (b.mobile[ci] or b.mobile[cj]):
+                continue
+            gap, nx, ny, rix, riy, rjx, rjy, m, _ = _pair_geometry(b, x, y, r, i, j, p)
+            if gap == np.inf or m == 0.0:
+                continue
+            beta = lubrication_beta(gap, b.radius[i], b.radius[j], p.cutoff)
+            if beta == 1.0:
+                continue
+            f = -(1.0 - 1.0 / beta) * _relative_normal(ux, uy, om, ci, cj, rix, riy, rjx, rjy, nx, ny) / m
+            _push(r, b, cj, rjx, rjy, f * nx, f * ny, ux, uy, om)
+            _push(r, b, ci, rix, riy, -f * nx, -f * ny, ux, uy, om)
+    for c in range(x.size):
+        if label[c] == c and b.mobile[c]:
+            r.cfx[c] = r.czeta[c] * ux[c]
+            r.cfy[c] = r.czeta[c] * uy[c]
+            r.ctq[c] = 0.0 if singletons else r.cxi[c] * om[c]
+
+
+@numba.njit(cache=True)
+def lubricate_kicks(b, p, w, nl, dt, singletons):
+    """Brownian mode: the step's displacements (w.rig_p.cfx, cfy, ctq per cluster: drift
+    from the rates in w.rig plus noise) corrected pair by pair as :func:`lubricate` does:
+    the drift's relative normal part times 1/beta, the noise's times 1/sqrt(beta) (so its
+    variance is 2 (D_i + D_j) dt / beta), plus the divergence drift
+    kT dt (m_i + m_j) [d(1/beta)/dr + (1/beta - 1)/r] along the line of centres (the
+    divergence of the pair's relative mobility in a plane)."""
+    r, q = w.rig, w.rig_p
+    dx, dy, dth = _rates(b, r, dt, singletons)
+    ex, ey, eth = np.zeros(b.x.size), np.zeros(b.x.size), np.zeros(b.x.size)
+    for c in range(b.x.size):
+        if b.label[c] == c and b.mobile[c]:
+            ex[c], ey[c], eth[c] = q.cfx[c] - dx[c], q.cfy[c] - dy[c], q.ctq[c] - dth[c]
+    start, idx, label, x, y = nl.start, nl.idx, b.label, b.x, b.y
+    for i in range(x.size):
+        for t in range(start[i], start[i + 1]):
+            j = idx[t]
+            ci, cj = label[i], label[j]
+            if ci == cj or not (b.mobile[ci] or b.mobile[cj]):
+                continue
+            gap, nx, ny, rix, riy, rjx, rjy, m, dist = _pair_geometry(b, x, y, r, i, j, p)
+            if gap == np.inf or m == 0.0:
+                continue
+            beta = lubrication_beta(gap, b.radius[i], b.radius[j], p.cutoff)
+            if beta == 1.0:
+                continue
+            slope = inverse_beta_slope(gap, b.radius[i], b.radius[j], p.cutoff)
+            fd = -(1.0 - 1.0 / beta) * _relative_normal(dx, dy, dth, ci, cj, rix, riy, rjx, rjy, nx, ny) / m
+            fd += p.kT * dt * (slope + (1.0 / beta - 1.0) / dist)
+            fe = -(1.0 - 1.0 / math.sqrt(beta)) * _relative_normal(ex, ey, eth, ci, cj, rix, riy, rjx, rjy, nx, ny) / m
+            _push(r, b, cj, rjx, rjy, fd * nx, fd * ny, dx, dy, dth)
+            _push(r, b, ci, rix, riy, -fd * nx, -fd * ny, dx, dy, dth)
+            _push(r, b, cj, rjx, rjy, fe * nx, fe * ny, ex, ey, eth)
+            _push(r, b, ci, rix, riy, -fe * nx, -fe * ny, ex, ey, eth)
+    for c in range(x.size):
+        if label[c] == c and b.mobile[c]:
+            q.cfx[c], q.cfy[c] = dx[c] + ex[c], dy[c] + ey[c]
+            q.ctq[c] = 0.0 if singletons else dth[c] + eth[c]

@@ -1,0 +1,164 @@
+"""Cluster hydrodynamics (physics.cluster_hydrodynamics: kirkwood_riseman) against exact and
+tabulated Stokes-flow results, and in the engine (docs/engine.md, "Hydrodynamics beyond
+free draining").
+
+References, each computed or cited here, never taken from the engine:
+* Stimson & Jeffery (1926), Proc. R. Soc. A 111, 110: two equal spheres translating along
+  their line of centres, drag per sphere lambda(alpha) 6 pi mu a with the series below,
+  summed with mpmath; touching is alpha -> 0 (0.64514 at alpha = 0.005; alpha = 1 gives
+  0.70245, the tabulated 0.702).
+* Goldman, Cox & Brenner (1966), Chem. Eng. Sci. 21, 1151: two touching equal spheres
+  translating perpendicular to their line of centres, 0.716 x 6 pi mu a per sphere
+  (their contact value, as quoted in the literature; not recomputed here).
+* The Rotne-Prager tensor in closed form for two spheres (Rotne & Prager 1969), written out
+  by hand below, for the engine's doublet velocities and Brownian statistics.
+Rotne-Prager (Kirkwood-Riseman) is a far-field approximation: for a touching doublet it is
+4.6 % below Stimson-Jeffery end-on and 2.9 % below Goldman-Cox-Brenner broadside, so the
+tolerance is 6 % and 5 % (its known error at contact, the worst case).
+"""
+
+from __future__ import annotations
+
+import math
+
+import mpmath as mp
+import numpy as np
+import pandas as pd
+import pytest
+
+from claysed import constants
+from claysed.engine import hydro, load_config, simulate
+
+MU = constants.WATER_VISCOSITY
+KT = constants.BOLTZMANN * constants.TEMPERATURE
+
+
+def stimson_jeffery(alpha: float) -> float:
+    """Drag per sphere over 6 pi mu a of two equal spheres moving along their line of
+    centres, centres 2 a cosh(alpha) apart (Stimson & Jeffery 1926, Eq. 36)."""
+    mp.mp.dps = 30
+    alpha = mp.mpf(alpha)
+
+    def term(n):
+        num = 4 * mp.sinh((n + 0.5) * alpha) ** 2 - (2 * n + 1) ** 2 * mp.sinh(alpha) ** 2
+        den = 2 * mp.sinh((2 * n + 1) * alpha) + (2 * n + 1) * mp.sinh(2 * alpha)
+        return n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (1 - num / den)
+
+    return float(4 / mp.mpf(3) * mp.sinh(alpha) * mp.nsum(term, [1, mp.inf]))
+
+
+def test_stimson_jeffery_series_gives_its_tabulated_values():
+    assert stimson_jeffery(1.0) == pytest.approx(0.702, abs=5e-4)
+    assert stimson_jeffery(0.005) == pytest.approx(0.6451, abs=1e-4)
+
+
+def _drag_ratios(a=0.5e-6):
+    mxx, _, myy, _, _, _ = hydro.cluster_mobility(np.array([0.0, 2 * a]), np.zeros(2), np.full(2, a), MU)
+    single = 6 * math.pi * MU * a
+    return 1 / mxx / single, 1 / myy / single  # along the axis, broadside
+
+
+def test_touching_doublet_axial_drag_is_stimson_jeffery_within_rotne_prager_error():
+    axial, _ = _drag_ratios()
+    exact = 2 * stimson_jeffery(0.005)  # 1.2903 single-sphere drags (free draining: 2)
+    assert axial == pytest.approx(exact, rel=0.06)
+    assert axial == pytest.approx(96 / 13 / 6, rel=1e-12)  # the Rotne-Prager value by hand, 1.2308
+
+
+def test_touching_doublet_broadside_drag_is_goldman_cox_brenner_within_rotne_prager_error():
+    _, broadside = _drag_ratios()
+    assert broadside == pytest.approx(2 * 0.716, rel=0.05)
+    assert broadside == pytest.approx(96 / 11.5 / 6, rel=1e-12)  # by hand, 1.3913
+
+
+def test_single_sphere_is_stokes_and_the_tensor_rotates_with_the_body():
+    mxx, mxy, myy, mrr, cx, cy = hydro.cluster_mobility(np.array([1e-6]), np.array([2e-6]), np.array([3e-7]), MU)
+    assert (mxx, mxy, myy) == pytest.approx((1 / (6 * math.pi * MU * 3e-7), 0.0, 1 / (6 * math.pi * MU * 3e-7)))
+    assert mrr == pytest.approx(1 / (8 * math.pi * MU * 3e-7**3)) and (cx, cy) == pytest.approx((1e-6, 2e-6))
+    # an asymmetric three-member cluster: rotating the body rotates M and its centre
+    x, y, a = np.array([0.0, 1.6e-6, 1.6e-6]), np.array([0.0, 0.0, 1.3e-6]), np.array([5e-7, 1.1e-6, 2e-7])
+    m0 = hydro.cluster_mobility(x, y, a, MU)
+    th = 0.7
+    c, s = math.cos(th), math.sin(th)
+    m1 = hydro.cluster_mobility(c * x - s * y, s * x + c * y, a, MU)
+    rot = np.array([[c, -s], [s, c]])
+    tt0 = np.array([[m0[0], m0[1]], [m0[1], m0[2]]])
+    assert np.allclose(rot @ tt0 @ rot.T, [[m1[0], m1[1]], [m1[1], m1[2]]], rtol=1e-10, atol=1e-10 * m0[0])
+    assert m1[3] == pytest.approx(m0[3], rel=1e-10)
+    assert np.allclose(rot @ [m0[4], m0[5]], [m1[4], m1[5]], atol=1e-16)
+
+
+def _rp_two_sphere(a, r):
+    """Rotne-Prager self and pair mobilities of two equal spheres r apart, along and
+    across their line of centres (closed form)."""
+    self_m = 1 / (6 * math.pi * MU * a)
+    along = 1 / (8 * math.pi * MU * r) * (2 - 4 * a**2 / (3 * r**2))
+    across = 1 / (8 * math.pi * MU * r) * (1 + 2 * a**2 / (3 * r**2))
+    return self_m, along, across
+
+
+def _doublets(tmp_path, k, d, width, height, angle=0.0):
+    """k doublets of touching d spheres (0.7 nm apart, bonded at the first step by a strong
+    van der Waals attraction as in tests/test_brownian.py), on a grid, axes at ``angle``."""
+    xc = (np.arange(k) % 20 + 0.5) * width / 20
+    yc = 20e-6 + (np.arange(k) // 20) * 20e-6
+    half = 0.5 * d + 0.35e-9
+    x = np.column_stack([xc - half * math.cos(angle), xc + half * math.cos(angle)]).ravel()
+    y = np.column_stack([yc - half * math.sin(angle), yc + half * math.sin(angle)]).ravel()
+    path = tmp_path / "doublets.csv"
+    pd.DataFrame({"x": x, "y": y, "diameter": np.full(2 * k, d)}).to_csv(path, index=False)
+    return {"physics": {"double_layer_model": "none", "hamaker_constant": 1e-18, "born_stiffness": 1e4,
+                        "cluster_hydrodynamics": "kirkwood_riseman"},
+            "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d, "min_initial_gap": 0.0,
+                          "initial_state_csv": str(path)},
+            "domain": {"box_width": width, "box_height": height}}
+
+
+def test_horizontal_doublet_settles_with_its_broadside_mobility(tmp_path):
+    # deterministic mode: a horizontal touching doublet falls broadside at 2 W M_perp,
+    # M_perp = (mu_11 + mu_12,perp) / 2 (equal forces on equal spheres), not W / zeta
+    d = 1e-6
+    raw = _doublets(tmp_path, 1, d, 200e-6, 60e-6)
+    raw["numerics"] = {"duration": 0.5, "frame_interval": 0.1}
+    traj = simulate(load_config(raw), progress=False)
+    assert traj.aggregate_id[-1].tolist() == [0, 0]
+    gap = math.hypot(traj.x[-1, 1] - traj.x[-1, 0], traj.y[-1, 1] - traj.y[-1, 0])
+    self_m, _, across = _rp_two_sphere(0.5 * d, gap)
+    weight = (constants.KAOLINITE_DENSITY - constants.WATER_DENSITY) * constants.STANDARD_GRAVITY * math.pi * d**3 / 6
+    expected = weight * (self_m + across)  # 2 W (mu_11 + mu_12) / 2
+    speed = -(traj.y[-1] - traj.y[1]).mean() / (traj.times[-1] - traj.times[1])
+    assert speed == pytest.approx(expected, rel=1e-6)
+    assert speed / (weight / (3 * math.pi * MU * d)) == pytest.approx(2 / 1.391, rel=0.01)  # 44 % faster than free draining
+
+
+def test_brownian_doublets_diffuse_with_their_kirkwood_riseman_mobility(tmp_path):
+    # 200 touching 1 um doublets in Brownian mode: the in-plane MSD of a member-midpoint is
+    # 2 kT tr(M_tt) t, the orientation angle's 2 kT M_rr t, with M from the two-sphere
+    # Rotne-Prager tensor by hand (fluctuation-dissipation with the same tensor)
+    d, k, width = 1e-6, 200, 400e-6
+    raw = _doublets(tmp_path, k, d, width, 300e-6)
+    raw["physics"].update({"brownian": True, "gravity": 0.0})
+    raw["numerics"] = {"brownian_time_step": 1e-5, "duration": 0.2, "frame_interval": 2e-3}
+    traj = simulate(load_config(raw), progress=False)
+    assert (traj.aggregate_id[1] == np.repeat(np.arange(0, 2 * k, 2), 2)).all()
+    dx = traj.x[:, 1::2] - traj.x[:, ::2]
+    dx -= width * np.round(dx / width)
+    dy = traj.y[:, 1::2] - traj.y[:, ::2]
+    a, r = 0.5 * d, float(np.hypot(dx[1], dy[1]).mean())
+    self_m, along, across = _rp_two_sphere(a, r)
+    trace = 0.5 * (self_m + along) + 0.5 * (self_m + across)
+    rot_resistance = 2 * (0.5 * r) ** 2 / (self_m - across) + 2 * math.pi * MU * d**3
+    lag, tau = 10, 10 * 2e-3
+    theta = np.unwrap(np.arctan2(dy, dx), axis=0)[1:]
+    per = ((theta[lag:] - theta[:-lag]) ** 2).mean(axis=0) / (2 * KT / rot_resistance * tau)
+    ratio, sem = per.mean(), per.std() / np.sqrt(k)
+    assert sem < 0.03 and abs(ratio - 1) < 4 * sem, (ratio, sem)
+    mx = traj.x[:, ::2] + 0.5 * dx  # the midpoint: the centre of mobility of a symmetric doublet
+    step = np.diff(mx, axis=0)
+    step -= width * np.round(step / width)
+    mx = mx[0] + np.concatenate([np.zeros((1, k)), np.cumsum(step, axis=0)])
+    my = traj.y[:, ::2] + 0.5 * dy
+    sq = (mx[1 + lag:] - mx[1:-lag]) ** 2 + (my[1 + lag:] - my[1:-lag]) ** 2
+    per = sq.mean(axis=0) / (2 * KT * trace * tau)
+    ratio, sem = per.mean(), per.std() / np.sqrt(k)
+    assert sem < 0.03 and abs(ratio - 1) < 4 * sem, (ratio, sem)
