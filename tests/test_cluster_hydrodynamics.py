@@ -162,3 +162,44 @@ def test_brownian_doublets_diffuse_with_their_kirkwood_riseman_mobility(tmp_path
     per = sq.mean(axis=0) / (2 * KT * trace * tau)
     ratio, sem = per.mean(), per.std() / np.sqrt(k)
     assert sem < 0.03 and abs(ratio - 1) < 4 * sem, (ratio, sem)
+
+
+HYDRO = {"lubrication": "honig", "cluster_hydrodynamics": "kirkwood_riseman"}
+
+
+@pytest.mark.parametrize("brownian", [False, True])
+def test_hydrodynamics_runs_are_bit_identical_for_any_chunking_and_after_resume(tmp_path, monkeypatch, brownian):
+    # 300 particles of the paper's sizes at 1 M (clusters form within the run), both
+    # options on: the lubrication sweep and the tensors are serial and recomputed at each
+    # integrator call, so 1 and 3 row chunks, and a run killed between frames and resumed,
+    # give the same bits
+    from claysed.engine import brownian as brownian_mode
+    from claysed.engine import heun, pairs, run
+
+    monkeypatch.setattr(run, "force_chunks", lambda n, threads: pairs.chunk_bounds(n, threads))
+    cfg = load_config({"physics": {"brownian": brownian, "ionic_strength": 1.0, **HYDRO},
+                       "particles": {"num_particles": 300},
+                       "numerics": {"duration": 0.05 if brownian else 0.5, "frame_interval": 0.01 if brownian else 0.1,
+                                    "checkpoint_interval": 1e-6}})
+    whole = simulate(cfg, progress=False, threads=1)
+    assert whole.counters["primary_bonds"] > 0 and np.unique(whole.aggregate_id[-1]).size < 300
+    runs = [simulate(cfg, progress=False, threads=3)]
+    module = brownian_mode if brownian else heun
+    real, calls = module.advance, {"n": 0}
+
+    def crashing(*args):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt  # as a kill between frames 3 and 4
+        return real(*args)
+
+    checkpoint = tmp_path / "run.checkpoint.npz"
+    monkeypatch.setattr(module, "advance", crashing)
+    with pytest.raises(KeyboardInterrupt):
+        simulate(cfg, progress=False, checkpoint=checkpoint)
+    monkeypatch.setattr(module, "advance", real)
+    runs.append(simulate(cfg, progress=False, checkpoint=checkpoint, resume=True))
+    for other in runs:
+        for name in ("x", "y", "aggregate_id", "bond_time"):
+            assert np.array_equal(getattr(whole, name), getattr(other, name), equal_nan=True), name
+        assert other.counters == whole.counters

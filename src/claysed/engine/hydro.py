@@ -309,7 +309,7 @@ def kirkwood_riseman_noise(r, c, kT, dt, n1, n2, n3):
 # Honig lubrication of listed pairs: one sweep of pair dashpots in list order
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _mobility_times(r, c, fx, fy, tq, kr):
     """Cluster c's rates (vx, vy, omega) under force (fx, fy) and torque tq about its drag
     centre: free draining, or its Kirkwood-Riseman tensor when ``kr`` and it has one."""
@@ -318,7 +318,7 @@ def _mobility_times(r, c, fx, fy, tq, kr):
     return fx / r.czeta[c], fy / r.czeta[c], tq / r.cxi[c]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _normal_mobility(r, c, rx, ry, nx, ny, kr):
     """Mobility (m/(N s)) along n of a point at rho = (rx, ry) from cluster c's drag
     centre, for a force along n there: g^T M g with g = (n, rho x n)."""
@@ -327,7 +327,7 @@ def _normal_mobility(r, c, rx, ry, nx, ny, kr):
     return ux * nx + uy * ny + om * arm
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _pair_geometry(b, x, y, r, i, j, p):
     """(gap, n_x, n_y, lever arms of i and j from their drag centres, their summed normal
     mobility) of a listed pair; gap = inf when the pair is not lubricated."""
@@ -346,7 +346,7 @@ def _pair_geometry(b, x, y, r, i, j, p):
     return gap, nx, ny, rix, riy, rjx, rjy, m, dist
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _push(r, b, c, rx, ry, fx, fy, ux, uy, om):
     """Add to cluster c's rates (ux, uy, om)[c] those of a force (fx, fy) acting at
     rho = (rx, ry) from its drag centre (nothing if it is deposited)."""
@@ -358,7 +358,7 @@ def _push(r, b, c, rx, ry, fx, fy, ux, uy, om):
     om[c] += w
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _relative_normal(ux, uy, om, c_i, c_j, rix, riy, rjx, rjy, nx, ny):
     """n . (v_j - v_i) of the pair's centres for cluster rates (ux, uy, om)."""
     vix, viy = ux[c_i] - om[c_i] * riy, uy[c_i] + om[c_i] * rix

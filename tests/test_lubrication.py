@@ -1,0 +1,166 @@
+"""Honig lubrication (physics.lubrication: honig) against references computed outside the
+engine (docs/engine.md, "Hydrodynamics beyond free draining").
+
+* Deterministic: two spheres on a vertical line close under gravity and their pair force;
+  their gap obeys dh/dt = (v_big - v_small)_free draining / beta(h), integrated by
+  scipy's Radau with the public force API and claysed.hydrodynamics.honig_beta.
+* Brownian: the splitting probability of the radial Smoluchowski problem with
+  D(h) = (D1 + D2)/beta(h), g = beta exp(U/kT)/r (../shared/BROWNIAN.md section 2), by
+  scipy quadrature; and free pairs that start in equilibrium (uniform in the plane, U = 0)
+  stay in it, which needs the divergence drift kT dM/dr.
+All start within 0.8 of the interaction cutoff, where the engine's factor is untapered.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import integrate
+from scipy.integrate import solve_ivp
+
+from claysed import constants, electrolyte, forces
+from claysed.engine import load_config, simulate
+from claysed.hydrodynamics import honig_beta
+
+KT = constants.BOLTZMANN * constants.TEMPERATURE
+D_BIG, D_SMALL, GAP0, Y_SMALL0 = 1.0e-6, 0.5e-6, 0.4e-6, 10e-6
+
+
+def _csv(tmp_path, x, y, d):
+    path = tmp_path / "initial.csv"
+    pd.DataFrame({"x": x, "y": y, "diameter": d}).to_csv(path, index=False)
+    return str(path)
+
+
+def _closure_time(p, capture_gap, lubricated):
+    """Time for the vertical pair to close from GAP0 to the capture gap (Radau)."""
+    r1, r2 = 0.5 * D_BIG, 0.5 * D_SMALL
+    debye = float(electrolyte.debye_length(p.ionic_strength, p.temperature, p.relative_permittivity))
+    zb, zs = 3 * np.pi * p.viscosity * D_BIG, 3 * np.pi * p.viscosity * D_SMALL
+    wb, ws = [(p.solid_density - p.water_density) * p.gravity * np.pi * d**3 / 6 for d in (D_BIG, D_SMALL)]
+
+    def rhs(_t, s):
+        f = float(forces.net_force(max(s[0], 1e-12), r1, r2, p.surface_potential, p.surface_potential,
+                                   debye_length=debye, hamaker_constant=p.hamaker_constant,
+                                   temperature=p.temperature, relative_permittivity=p.relative_permittivity,
+                                   born_gap=p.born_gap, born_stiffness=p.born_stiffness))
+        closing = (-wb + f) / zb - (-ws - f) / zs
+        return [closing / (honig_beta(s[0], r1, r2) if lubricated else 1.0)]
+
+    def reach(_t, s):
+        return s[0] - capture_gap
+
+    reach.terminal = True
+    sol = solve_ivp(rhs, (0.0, 10.0), [GAP0], method="Radau", rtol=1e-10, atol=1e-16, events=reach)
+    return sol.t_events[0][0]
+
+
+def test_lubricated_pair_closes_as_the_ode_with_the_honig_factor(tmp_path):
+    # 1 M, 50 mV: no barrier; gravity and van der Waals close the pair from 0.4 um
+    r1, r2 = 0.5 * D_BIG, 0.5 * D_SMALL
+    x, y = [10e-6, 10e-6], [Y_SMALL0 + r1 + r2 + GAP0, Y_SMALL0]
+    times = {}
+    for model in ("none", "honig"):
+        raw = {"physics": {"ionic_strength": 1.0, "surface_potential": 0.05, "lubrication": model},
+               "particles": {"num_particles": 2, "diameter_min": D_SMALL, "diameter_max": D_BIG,
+                             "initial_state_csv": _csv(tmp_path, x, y, [D_BIG, D_SMALL])},
+               "domain": {"box_width": 20e-6, "box_height": 40e-6},
+               "numerics": {"duration": 1.0, "frame_interval": 0.05}}
+        traj = simulate(load_config(raw), progress=False)
+        assert traj.counters["primary_bonds"] == 1
+        ref = _closure_time(traj.config.physics, traj.config.numerics.capture_gap, model == "honig")
+        assert traj.bond_time[0] == pytest.approx(ref, rel=0.01), model
+        times[model] = traj.bond_time[0]
+    assert times["honig"] > 1.5 * times["none"]  # lubrication slows the approach
+
+
+def _splitting_with_beta(r, psi, ionic_strength, hamaker, h0, h_a, h_b):
+    """P(reach h_a before h_b | h0) in a plane with D(h) = 2 D / beta(h):
+    int_h0^hb g / int_ha^hb g, g = beta(h) exp(U/kT) / (2 r + h), scipy quad."""
+    debye = float(electrolyte.debye_length(ionic_strength))
+    grid = np.geomspace(h_a, h_b, 2001)
+    shift = float(np.max(forces.net_energy(grid, r, r, psi, psi, debye, hamaker))) / KT
+
+    def g(h):
+        return honig_beta(h, r, r) * np.exp(forces.net_energy(h, r, r, psi, psi, debye, hamaker) / KT - shift) / (2 * r + h)
+
+    breaks = list(grid[::100])
+    pieces = [(lo, hi) for lo, hi in zip(breaks[:-1], breaks[1:])]
+    num = sum(integrate.quad(g, max(lo, h0), hi, limit=200)[0] for lo, hi in pieces if hi > h0)
+    den = sum(integrate.quad(g, lo, hi, limit=200)[0] for lo, hi in pieces)
+    return num / den
+
+
+def test_lubricated_capture_probability_matches_the_radial_quadrature_with_beta(tmp_path):
+    # tests/test_brownian.py's splitting set-up (0.2 um spheres, 10 mM, 15 mV, A = 1e-20 J:
+    # a 2.1 kT barrier near 2-3 nm) with lubrication: 1,000 pairs at a 40 nm gap, escape
+    # when the gap first exceeds 120 nm; the quadrature carries beta(h): 0.207, against
+    # 0.547 without it (tests/test_brownian.py's free-draining quadrature)
+    k, d, r, hamaker, psi = 1000, 0.2e-6, 0.1e-6, 1e-20, 0.015
+    h0, hb, dt = 40e-9, 120e-9, 2e-6
+    width = 10e-6 * k
+    xc = (np.arange(k) + 0.5) * width / k
+    x = np.column_stack([xc - (r + h0 / 2), xc + (r + h0 / 2)]).ravel()
+    cfg = load_config({"physics": {"brownian": True, "gravity": 0.0, "ionic_strength": 0.01, "surface_potential": psi,
+                                   "hamaker_constant": hamaker, "lubrication": "honig"},
+                       "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d,
+                                     "initial_state_csv": _csv(tmp_path, x, np.full(2 * k, 50e-6), np.full(2 * k, d))},
+                       "domain": {"box_width": width, "box_height": 100e-6},
+                       "numerics": {"brownian_time_step": dt, "duration": 8e-3, "frame_interval": dt}})
+    traj = simulate(cfg, progress=False)
+    assert traj.inner_gap < h0
+    dx = traj.x[:, 1::2] - traj.x[:, ::2]
+    dx -= width * np.round(dx / width)
+    gap = np.hypot(dx, traj.y[:, 1::2] - traj.y[:, ::2]) - d
+    escaped_at = np.where((gap > hb).any(axis=0), traj.times[np.argmax(gap > hb, axis=0)], np.inf)
+    captured_at = np.nan_to_num(traj.bond_time[::2], nan=np.inf)
+    decided = np.isfinite(np.minimum(escaped_at, captured_at))
+    assert decided.mean() > 0.97
+    p_engine = (captured_at < escaped_at)[decided].mean()
+    p_ref = _splitting_with_beta(r, psi, 0.01, hamaker, h0, cfg.numerics.capture_gap, hb)
+    sem = np.sqrt(p_ref * (1 - p_ref) / decided.sum())  # binomial
+    print(f"lubricated: engine {p_engine:.4f}, quadrature {p_ref:.4f}, sem {sem:.4f}, decided {decided.sum()}")
+    assert abs(p_engine - p_ref) < 4 * sem, (p_engine, p_ref, sem)
+
+
+@pytest.mark.parametrize("model", ["none", "honig"])
+def test_free_pairs_in_equilibrium_stay_in_it(tmp_path, model):
+    # 20,000 pairs of 0.2 um spheres, no forces, no gravity, 3 um apart (free space), start
+    # uniform in the plane over gaps 2-400 nm: the U = 0 equilibrium (density ~ r).  Near
+    # contact, where beta varies most, the pairs relax within ~1 ms, and the edge at
+    # 400 nm, eroding inwards by ~200 nm in the 2 ms run, is as far from 5 nm as from
+    # 30 nm: so the share of gaps 5-10 nm among 5-30 nm, over 1-2 ms, keeps its uniform
+    # value.  Without the divergence drift kT dM/dr the Honig mobility piles pairs up at
+    # contact (docs/engine.md gives the share then).
+    k, d = 20_000, 0.2e-6
+    gen = np.random.default_rng(5)
+    r = np.sqrt(gen.uniform((d + 2e-9) ** 2, (d + 400e-9) ** 2, k))
+    angle = gen.uniform(0, 2 * np.pi, k)
+    cols, spacing = 200, 3e-6
+    xc, yc = (np.arange(k) % cols + 0.5) * spacing, (np.arange(k) // cols + 1.5) * spacing
+    x = np.column_stack([xc - 0.5 * r * np.cos(angle), xc + 0.5 * r * np.cos(angle)]).ravel()
+    y = np.column_stack([yc - 0.5 * r * np.sin(angle), yc + 0.5 * r * np.sin(angle)]).ravel()
+    cfg = load_config({"physics": {"brownian": True, "gravity": 0.0, "double_layer_model": "none",
+                                   "van_der_waals_model": "none", "lubrication": model},
+                       "particles": {"num_particles": 2 * k, "diameter_min": d, "diameter_max": d, "min_initial_gap": 0.0,
+                                     "initial_state_csv": _csv(tmp_path, x, y, np.full(2 * k, d))},
+                       "domain": {"box_width": cols * spacing, "box_height": (k // cols + 3) * spacing},
+                       "numerics": {"bonding": False, "brownian_time_step": 5e-6, "duration": 2e-3,
+                                    "frame_interval": 2.5e-4}})
+    traj = simulate(cfg, progress=False)
+    width = cols * spacing
+    dx = traj.x[:, 1::2] - traj.x[:, ::2]
+    dx -= width * np.round(dx / width)
+    gap = np.hypot(dx, traj.y[:, 1::2] - traj.y[:, ::2]) - d
+    lo, mid, hi = 5e-9, 10e-9, 30e-9
+    expected = ((d + mid) ** 2 - (d + lo) ** 2) / ((d + hi) ** 2 - (d + lo) ** 2)  # uniform in the plane
+    late = gap[traj.times >= 1e-3]
+    near = ((late > lo) & (late < mid)).sum(axis=0)  # per pair, over the late frames
+    inside = ((late > lo) & (late < hi)).sum(axis=0)
+    share = near.sum() / inside.sum()
+    # pairs are independent, a pair's frames are not: the ratio estimator's standard error
+    # over pairs (delta method)
+    sem = np.sqrt(np.var(near - share * inside) / k) / inside.mean()
+    print(f"{model}: share {share:.4f}, expected {expected:.4f}, sem {sem:.4f}, pair-frames {inside.sum()}")
+    assert abs(share - expected) < 4 * sem, (share, expected, sem)
