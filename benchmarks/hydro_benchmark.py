@@ -1,6 +1,6 @@
 """Cost of the hydrodynamics options on the paper run (issue 16).
 
-    .venv/bin/python benchmarks/hydro_benchmark.py [--ionic-strength 0.1] [--duration 7]
+    .venv/bin/python benchmarks/hydro_benchmark.py [--ionic-strength 1.0] [--duration 7]
 
 Runs the paper run (700 particles, 7 s, the default config) deterministic and Brownian,
 each with free draining and with ``physics.lubrication: honig`` plus
@@ -28,7 +28,7 @@ def _config(ionic_strength: float, duration: float, brownian: bool, options: dic
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--ionic-strength", type=float, default=0.1)
+    parser.add_argument("--ionic-strength", type=float, default=1.0)  # Brownian mode refuses 0.1 M (a trap inside the inner zone)
     parser.add_argument("--duration", type=float, default=7.0)
     args = parser.parse_args()
     for brownian in (False, True):

@@ -449,3 +449,12 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
         if label[c] == c and b.mobile[c]:
             q.cfx[c], q.cfy[c] = dx[c] + ex[c], dy[c] + ey[c]
             q.ctq[c] = 0.0 if singletons else dth[c] + eth[c]
+
+
+@numba.njit(cache=True)
+def lubricated_rate(gap, f, slope, r1, r2, mobility, cutoff):
+    """Relaxation rate (1/s) of a lubricated pair for the step control: the gap moves at
+    mobility F/beta, so its rate is at most mobility (|dF/dgap|/beta + |F| |d(1/beta)/dgap|)
+    (``f`` the pair force, ``slope`` its derivative, ``mobility`` the summed bound)."""
+    beta = lubrication_beta(gap, r1, r2, cutoff)
+    return mobility * (abs(slope) / beta + abs(f) * abs(inverse_beta_slope(gap, r1, r2, cutoff)))

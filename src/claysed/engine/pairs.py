@@ -19,6 +19,7 @@ import numba
 import numpy as np
 
 from claysed.engine.bonds import CAPTURE_NONE, CAPTURE_SECONDARY, capture_kind
+from claysed.engine.hydro import lubricated_rate
 from claysed.engine.laws import net_pair_force
 from claysed.engine.neighbours import min_image, pair_of
 
@@ -70,6 +71,8 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
             slope = (net_pair_force(gap + h, radius[i], radius[j], psi[i], psi[j], p)
                      - net_pair_force(gap - h, radius[i], radius[j], psi[i], psi[j], p)) / (2.0 * h)
             rate = abs(slope) * (mobility[i] + mobility[j])
+            if p.lubrication:  # the pair relaxes through its Honig factor (claysed.engine.hydro)
+                rate = lubricated_rate(gap, f, slope, radius[i], radius[j], mobility[i] + mobility[j], p.cutoff)
             kind = CAPTURE_NONE  # the cheap tests here: capture_kind only for a pair that may bond
             if p.bonding and (gap < p.capture_gap or (slope < 0.0 and rate > p.secondary_rate)):
                 kind = capture_kind(gap, f, slope, rate, radius[i], radius[j], psi[i], psi[j], p)
