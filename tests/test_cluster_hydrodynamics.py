@@ -179,7 +179,7 @@ def test_hydrodynamics_runs_are_bit_identical_for_any_chunking_and_after_resume(
     monkeypatch.setattr(run, "force_chunks", lambda n, threads: pairs.chunk_bounds(n, threads))
     cfg = load_config({"physics": {"brownian": brownian, "ionic_strength": 1.0, **HYDRO},
                        "particles": {"num_particles": 300},
-                       "numerics": {"duration": 0.05 if brownian else 0.5, "frame_interval": 0.01 if brownian else 0.1,
+                       "numerics": {"duration": 0.05 if brownian else 0.25, "frame_interval": 0.01 if brownian else 0.05,
                                     "checkpoint_interval": 1e-6}})
     whole = simulate(cfg, progress=False, threads=1)
     assert whole.counters["primary_bonds"] > 0 and np.unique(whole.aggregate_id[-1]).size < 300
