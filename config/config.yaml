@@ -135,6 +135,11 @@ simulation:
     # Brownian mode: a pair reaching the inner gap bonds with the barrier's splitting
     # probability (splitting), or always (contact: diffusion-limited aggregation).
     sticking: splitting
+    # Hydrodynamics beyond free draining (docs/engine.md): lubrication "none" | "honig"
+    # (Honig factor along each pair's line of centres); cluster_hydrodynamics
+    # "free_draining" | "kirkwood_riseman" (Rotne-Prager interactions within a cluster).
+    lubrication: none
+    cluster_hydrodynamics: free_draining
   particles:
     # 700 particles as in the paper.  Fewer run faster but give fewer aggregates per run.
     num_particles: 700

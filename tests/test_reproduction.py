@@ -407,6 +407,7 @@ def test_preset_loads_and_validates_at_every_grid_point(path):
     if path.stem == "physical":  # issue 16: physically standard forces, not the paper's
         assert (physics.double_layer_model, physics.van_der_waals_model, physics.brownian) == ("lsa", "retarded", True)
         assert physics.hamaker_constant == 4.7e-20  # Berka & Rice (2004), by name
+        assert (physics.lubrication, physics.cluster_hydrodynamics) == ("honig", "kirkwood_riseman")
         assert config["force_study"]["van_der_waals_model"] == "retarded"
         assert sorted(config["sweeps"]["ionic_strength"]["values"]) == [0.001, 0.01, 0.1, 1.0]
         assert sorted(config["sweeps"]["surface_potential"]["values"]) == [0.05, 0.1, 0.15, 0.2, 0.25]

@@ -8,9 +8,11 @@
 #   Hamaker constant .... berka_rice_2004 = 4.7e-20 J, fitted to kaolinite KGa-2 aggregation
 #                         kinetics (Berka & Rice 2004, Langmuir 20:6142), not Table I's 3.1e-20
 #   Brownian motion ..... on (docs/engine.md, "Brownian mode"), dt = 1e-5 s
-# Pair lubrication (Honig factor) and cluster hydrodynamics beyond free draining are added
-# to this preset by the hydrodynamics work (issue 16, part B) when it is merged; their keys
-# are not set here.
+#   lubrication ......... honig: the Honig, Roebersen & Wiersema (1971) factor along each
+#                         pair's line of centres (docs/engine.md, "Hydrodynamics beyond free
+#                         draining")
+#   cluster drag ........ kirkwood_riseman: Rotne-Prager-Yamakawa interactions within each
+#                         rigid cluster
 # Grid: the paper's two sweeps (8 points x 3 seeds = 24 Brownian runs of 7 s), without the
 # sensitivity sweep.  Brownian mode's preflight accepts every point with these forces
 # (wells inside the inner gap are held by its reversible trap bonds; checked by
@@ -18,8 +20,8 @@
 preset: physical
 preset_note: >-
   Physically standard forces: LSA double layer, retarded van der Waals (Gregory 1981),
-  Hamaker constant 4.7e-20 J (Berka & Rice 2004), Brownian motion; lubrication and cluster
-  hydrodynamics to be added by issue 16 part B.
+  Hamaker constant 4.7e-20 J (Berka & Rice 2004), Brownian motion, Honig lubrication and
+  Kirkwood-Riseman cluster hydrodynamics.
 
 force_study:
   double_layer_model: lsa
@@ -34,6 +36,8 @@ simulation:
     double_layer_model: lsa
     van_der_waals_model: retarded
     double_layer_prefactor_scale: 1.0
+    lubrication: honig
+    cluster_hydrodynamics: kirkwood_riseman
   particles:
     num_particles: 700
     diameter_min: 5.0e-8

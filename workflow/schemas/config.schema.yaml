@@ -192,6 +192,8 @@ properties:
           double_layer_prefactor_scale: {description: "factor on the double-layer prefactor only [1]", type: number, minimum: 0, maximum: 1, default: 1.0}
           brownian: {description: "Brownian motion of every mobile cluster at the temperature (docs/engine.md)", type: boolean, default: false}
           sticking: {description: "Brownian mode: a pair at the inner gap bonds by the splitting probability, or always (contact: diffusion-limited)", type: string, enum: [splitting, contact], default: splitting}
+          lubrication: {description: "pair lubrication along lines of centres: none (free draining) or honig (docs/engine.md)", type: string, enum: [none, honig], default: none}
+          cluster_hydrodynamics: {description: "rigid-cluster drag: free_draining or kirkwood_riseman (Rotne-Prager interactions; docs/engine.md)", type: string, enum: [free_draining, kirkwood_riseman], default: free_draining}
         additionalProperties: false
       particles:
         type: object

@@ -51,6 +51,12 @@ class Physics:
     # barrier's splitting probability; contact: it always bonds (sticking probability 1,
     # diffusion-limited aggregation, docs/engine.md "Diffusion-limited aggregation").
     sticking: str = "splitting"
+    # Hydrodynamics beyond free draining (docs/engine.md, "Hydrodynamics beyond free
+    # draining"): "honig" divides each pair's relative mobility along its line of centres
+    # by the Honig-Roebersen-Wiersema factor; "kirkwood_riseman" gives rigid clusters the
+    # Rotne-Prager mobility of their members.  The defaults are the paper's free draining.
+    lubrication: str = "none"  # none | honig
+    cluster_hydrodynamics: str = "free_draining"  # free_draining | kirkwood_riseman
 
 
 @dataclass(frozen=True)
@@ -168,6 +174,8 @@ _RANGES: dict[str, tuple[float, float, bool]] = {
 _CHOICES: dict[str, tuple[str, ...]] = {
     "physics.double_layer_model": ("hhf", "paper_eq1", "lsa", "none"),
     "physics.van_der_waals_model": ("hamaker", "retarded", "paper_eq2", "none"),
+    "physics.lubrication": ("none", "honig"),
+    "physics.cluster_hydrodynamics": ("free_draining", "kirkwood_riseman"),
     "particles.diameter_distribution": ("uniform", "loguniform"),
     "particles.placement": ("jittered_lattice", "lattice", "random"),
     "domain.side_boundary": ("periodic", "wall"),

@@ -36,6 +36,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from claysed.engine.hydro import lubrication_beta
 from claysed.engine.laws import net_pair_energy
 
 WELL_MIN_BARRIER = 1.0  # kT: a minimum behind less on either side is not a well (plain diffusion leaves it)
@@ -129,8 +130,9 @@ def _well_mass(h, u, rsum, w):
 def well_of(r1, r2, psi1, psi2, p):
     """(h_w, p_visit, tau * D, p_fall) of a pair of radii r1, r2 and potentials psi1, psi2
     (m, 1, m^2, 1); NO_WELL (h_w < 0) without a well inside the inner gap.  tau * D: the
-    mean exit time from h_w times the relative diffusivity (divide by D for seconds),
-    at most e^690 m^2.
+    mean exit time from h_w times the free-draining relative diffusivity D (divide by D
+    for seconds; with physics.lubrication g carries the Honig factor, as in
+    barrier.capture_probability), at most e^690 m^2.
 
     With g = exp(U/kT)/r, F = int_{h_a}^{h_w} g, R = int_{h_w}^{h_out} g and
     P(s) = int_{h_a}^s r exp(-U/kT), the exit time from h_w with both ends absorbing,
@@ -145,7 +147,10 @@ def well_of(r1, r2, psi1, psi2, p):
     w = _well_node(h, u, q)
     if w < 0:
         return NO_WELL
-    f = u - np.log(r1 + r2 + h)  # log g
+    f = u - np.log(r1 + r2 + h)  # log g; with lubrication D(h) = D / beta(h), so g carries beta
+    if p.lubrication:
+        for k in range(h.size):
+            f[k] += math.log(lubrication_beta(h[k], r1, r2, p.cutoff))
     log_in, log_out, log_q = _log_integral(h, f, 0, w), _log_integral(h, f, w, end), _log_integral(h, f, q, end)
     p_visit = math.exp(log_q - log_out)
     p_fall = 1.0 / (1.0 + math.exp(log_in - log_out))
