@@ -46,13 +46,20 @@ def run(cmd, **kw):
 
 
 def slurm_venv() -> Path:
-    """A venv with claysed (pinned) and its slurm extra; created once, then reused."""
+    """A venv with claysed (pinned) and its slurm extra; created once, then reused.  Its
+    claysed is an editable install of *this* checkout: a venv made by another checkout
+    (another clone on the same machine) is pointed here again before use."""
     venv = Path(os.environ.get("CLAYSED_SLURM_VENV", Path.home() / ".cache/claysed/venv-slurm"))
+    install = [str(venv / "bin/python"), "-m", "pip", "install", "--quiet", "-c",
+               str(ROOT / "requirements/constraints.txt"), "-e", f"{ROOT}[slurm]"]
     if not (venv / "bin/snakemake").exists() or not list(
             venv.glob("lib/python*/site-packages/snakemake_executor_plugin_slurm")):
         run([sys.executable, "-m", "venv", str(venv)])
-        run([str(venv / "bin/python"), "-m", "pip", "install", "--quiet", "-c",
-             str(ROOT / "requirements/constraints.txt"), "-e", f"{ROOT}[slurm]"], timeout=1800)
+        run(install, timeout=1800)
+    where = subprocess.run([str(venv / "bin/python"), "-c", "import claysed; print(claysed.__file__)"],
+                           capture_output=True, text=True)
+    if where.returncode != 0 or not Path(where.stdout.strip()).resolve().is_relative_to(ROOT.resolve()):
+        run(install, timeout=1800)
     return venv
 
 
