@@ -35,3 +35,26 @@ def gaps(traj, i, j):
         dx -= width * np.round(dx / width)
     dy = traj.y[:, j] - traj.y[:, i]
     return np.hypot(dx, dy) - traj.initial.radius[i] - traj.initial.radius[j]
+
+
+def killed_and_resumed(cfg, checkpoint: Path, monkeypatch, module, kill_at: int = 4):
+    """Run ``cfg`` with checkpoints into ``checkpoint``, killed (KeyboardInterrupt) at the
+    ``kill_at``-th call of ``module.advance`` (between frames kill_at - 1 and kill_at),
+    then resumed from the checkpoint; returns the resumed trajectory.  ``cfg`` needs a
+    tiny ``numerics.checkpoint_interval`` so that a checkpoint exists before the kill."""
+    import pytest
+
+    real, calls = module.advance, {"n": 0}
+
+    def crashing(*args):
+        calls["n"] += 1
+        if calls["n"] == kill_at:
+            raise KeyboardInterrupt
+        return real(*args)
+
+    monkeypatch.setattr(module, "advance", crashing)
+    with pytest.raises(KeyboardInterrupt):
+        simulate(cfg, progress=False, checkpoint=checkpoint)
+    monkeypatch.setattr(module, "advance", real)
+    assert checkpoint.exists()
+    return simulate(cfg, progress=False, checkpoint=checkpoint, resume=True)

@@ -17,6 +17,7 @@ from scipy import integrate
 from claysed import constants, electrolyte, forces
 from claysed.engine import load_config, pairs, rng, run, simulate
 from claysed.errors import ConfigError
+from engine_helpers import killed_and_resumed
 
 KT = constants.BOLTZMANN * constants.TEMPERATURE
 MU = constants.WATER_VISCOSITY
@@ -274,22 +275,7 @@ def test_brownian_resume_after_a_crash_is_bit_identical(tmp_path, monkeypatch):
                        "particles": {"num_particles": 200},
                        "numerics": {"duration": 0.05, "frame_interval": 0.01, "checkpoint_interval": 1e-6}})
     whole = simulate(cfg, progress=False)
-    checkpoint = tmp_path / "run.checkpoint.npz"
-    calls = {"n": 0}
-    real = brownian.advance
-
-    def crashing(*args):
-        calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt  # as a kill between frames 3 and 4
-        return real(*args)
-
-    monkeypatch.setattr(brownian, "advance", crashing)
-    with pytest.raises(KeyboardInterrupt):
-        simulate(cfg, progress=False, checkpoint=checkpoint)
-    monkeypatch.setattr(brownian, "advance", real)
-    assert checkpoint.exists()
-    resumed = simulate(cfg, progress=False, checkpoint=checkpoint, resume=True)
+    resumed = killed_and_resumed(cfg, tmp_path / "run.checkpoint.npz", monkeypatch, brownian)
     for name in ("x", "y", "aggregate_id", "bond_time"):
         assert np.array_equal(getattr(whole, name), getattr(resumed, name), equal_nan=True), name
     assert resumed.counters == whole.counters

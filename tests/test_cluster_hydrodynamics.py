@@ -28,6 +28,7 @@ import pytest
 
 from claysed import constants
 from claysed.engine import hydro, load_config, simulate
+from engine_helpers import killed_and_resumed
 
 MU = constants.WATER_VISCOSITY
 KT = constants.BOLTZMANN * constants.TEMPERATURE
@@ -185,20 +186,7 @@ def test_hydrodynamics_runs_are_bit_identical_for_any_chunking_and_after_resume(
     assert whole.counters["primary_bonds"] > 0 and np.unique(whole.aggregate_id[-1]).size < 300
     runs = [simulate(cfg, progress=False, threads=3)]
     module = brownian_mode if brownian else heun
-    real, calls = module.advance, {"n": 0}
-
-    def crashing(*args):
-        calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt  # as a kill between frames 3 and 4
-        return real(*args)
-
-    checkpoint = tmp_path / "run.checkpoint.npz"
-    monkeypatch.setattr(module, "advance", crashing)
-    with pytest.raises(KeyboardInterrupt):
-        simulate(cfg, progress=False, checkpoint=checkpoint)
-    monkeypatch.setattr(module, "advance", real)
-    runs.append(simulate(cfg, progress=False, checkpoint=checkpoint, resume=True))
+    runs.append(killed_and_resumed(cfg, tmp_path / "run.checkpoint.npz", monkeypatch, module))
     for other in runs:
         for name in ("x", "y", "aggregate_id", "bond_time"):
             assert np.array_equal(getattr(whole, name), getattr(other, name), equal_nan=True), name

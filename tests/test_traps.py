@@ -17,6 +17,7 @@ from claysed.engine import load_config, pairs, run, simulate
 from claysed.engine import state as engine_state
 from claysed.engine.traps import well_of
 from claysed.errors import ConfigError
+from engine_helpers import killed_and_resumed
 
 KT = constants.BOLTZMANN * constants.TEMPERATURE
 MU = constants.WATER_VISCOSITY
@@ -141,21 +142,7 @@ def test_trap_bonds_are_bit_identical_for_any_chunking_and_resume(tmp_path, monk
     runs = [simulate(cfg, progress=False, threads=t) for t in (1, 2)]
     c = runs[0].counters
     assert c["trap_bonds"] > 0 and c["trap_escapes"] + c["trap_falls"] > 0, c
-    checkpoint = tmp_path / "run.checkpoint.npz"
-    calls = {"n": 0}
-    real = brownian.advance
-
-    def crashing(*args):
-        calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt  # as a kill between frames 3 and 4
-        return real(*args)
-
-    monkeypatch.setattr(brownian, "advance", crashing)
-    with pytest.raises(KeyboardInterrupt):
-        simulate(cfg, progress=False, checkpoint=checkpoint)
-    monkeypatch.setattr(brownian, "advance", real)
-    runs.append(simulate(cfg, progress=False, checkpoint=checkpoint, resume=True))
+    runs.append(killed_and_resumed(cfg, tmp_path / "run.checkpoint.npz", monkeypatch, brownian))
     for other in runs[1:]:
         for name in ("x", "y", "aggregate_id", "bond_time"):
             assert np.array_equal(getattr(runs[0], name), getattr(other, name), equal_nan=True), name
