@@ -48,11 +48,13 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members):
     when the step is dt_brownian.  A cluster of one sphere draws no rotation: its own turn
     moves nothing (:func:`brownian_move`)."""
     full = dt == p.dt_brownian
-    n = b.x.size
+    n, label, mobile, hon = b.x.size, b.label, b.mobile, r.hon[0]
+    fx, fy, torque, czeta, cxi = r.cfx, r.cfy, r.ctq, r.czeta, r.cxi  # (out of the records once:
+    sx, sy, turn = q.cfx, q.cfy, q.ctq  # see brownian_move)
     for k in range((n + 1) // 2):
         c0 = 2 * k
-        need0 = b.label[c0] == c0 and b.mobile[c0]
-        need1 = c0 + 1 < n and b.label[c0 + 1] == c0 + 1 and b.mobile[c0 + 1]
+        need0 = label[c0] == c0 and mobile[c0]
+        need1 = c0 + 1 < n and label[c0 + 1] == c0 + 1 and mobile[c0 + 1]
         if not (need0 or need1):
             continue
         if need0 and need1:
@@ -65,21 +67,21 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members):
             if not (need0 if m == 0 else need1):
                 continue
             n1, n2 = (g0, g1) if m == 0 else (g2, g3)
-            if r.hon[0] and not singletons and r.hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
+            if hon and not singletons and r.hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
                 ex, ey, eth = kirkwood_riseman_noise(r, c, p.kT, dt, n1, n2,
                                                      normal_pair(p.seed, step, c, STREAM_ROTATION)[0])
-                q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + ex
-                q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + ey
-                q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + eth
+                sx[c] = fx[c] / czeta[c] * dt + ex
+                sy[c] = fy[c] / czeta[c] * dt + ey
+                turn[c] = torque[c] / cxi[c] * dt + eth
                 continue
             alone = singletons or members[c] == 1
-            s = amplitude[c] if alone and full else math.sqrt(2.0 * p.kT * dt / r.czeta[c])
-            q.cfx[c] = r.cfx[c] / r.czeta[c] * dt + s * n1
-            q.cfy[c] = r.cfy[c] / r.czeta[c] * dt + s * n2
-            q.ctq[c] = 0.0
+            s = amplitude[c] if alone and full else math.sqrt(2.0 * p.kT * dt / czeta[c])
+            sx[c] = fx[c] / czeta[c] * dt + s * n1
+            sy[c] = fy[c] / czeta[c] * dt + s * n2
+            turn[c] = 0.0
             if not alone:
                 n3 = normal_pair(p.seed, step, c, STREAM_ROTATION)[0]
-                q.ctq[c] = r.ctq[c] / r.cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / r.cxi[c]) * n3
+                turn[c] = torque[c] / cxi[c] * dt + math.sqrt(2.0 * p.kT * dt / cxi[c]) * n3
 
 
 @numba.njit(cache=True)
@@ -106,23 +108,31 @@ def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members):
     """Move every mobile cluster rigidly by its kick (with lubrication, corrected pair by
     pair: :func:`claysed.engine.hydro.lubricate_kicks`), then reflect the clusters that
     crossed a wall.  A cluster of one sphere (``members``: count per label; unused while
-    ``singletons``) only translates: its own turn moves nothing."""
+    ``singletons``) only translates: its own turn moves nothing.  The others turn by
+    q.ctq about their drag centres, with cos and sin taken once per cluster."""
     r, q = w.rig, w.rig_p
     _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members)
     if p.lubrication:
         lubricate_kicks(b, p, w, nl, dt, singletons)
-    for i in range(b.x.size):
-        c = b.label[i]
-        if not b.mobile[c]:
+    # (arrays taken out of the records once: an array read through a record inside a loop
+    # costs a reference-count update, which made this loop six times slower)
+    x, y, label, mobile, cx, cy = b.x, b.y, b.label, b.mobile, r.cx, r.cy
+    sx, sy, turn, cos_t, sin_t = q.cfx, q.cfy, q.ctq, q.vx, q.vy  # q.vx, q.vy: unused here
+    if not singletons:  # each turning cluster's cos and sin, once
+        for c in range(x.size):
+            if label[c] == c and members[c] > 1:
+                cos_t[c], sin_t[c] = math.cos(turn[c]), math.sin(turn[c])
+    for i in range(x.size):
+        c = label[i]
+        if not mobile[c]:
             continue
         if singletons or members[c] == 1:
-            b.x[i] += q.cfx[c]
-            b.y[i] += q.cfy[c]
+            x[i] += sx[c]
+            y[i] += sy[c]
             continue
-        ct, st = math.cos(q.ctq[c]), math.sin(q.ctq[c])
-        rx, ry = b.x[i] - r.cx[c], b.y[i] - r.cy[c]
-        b.x[i] = r.cx[c] + q.cfx[c] + ct * rx - st * ry
-        b.y[i] = r.cy[c] + q.cfy[c] + st * rx + ct * ry
+        rx, ry = x[i] - cx[c], y[i] - cy[c]
+        x[i] = cx[c] + sx[c] + cos_t[c] * rx - sin_t[c] * ry
+        y[i] = cy[c] + sy[c] + sin_t[c] * rx + cos_t[c] * ry
     enforce_walls(b, b.x, b.y, p, w.push, singletons, 2.0)
 
 
