@@ -123,9 +123,10 @@ def deposit(b, p, counters):
     deposited = False
     if not p.bonding or p.periodic_y:  # periodic in y: no floor
         return deposited
-    for i in range(b.x.size):
-        if b.mobile[b.label[i]] and b.y[i] - b.radius[i] < p.capture_gap:
-            b.mobile[b.label[i]] = False
+    label, mobile, y, radius = b.label, b.mobile, b.y, b.radius
+    for i in range(y.size):
+        if mobile[label[i]] and y[i] - radius[i] < p.capture_gap:
+            mobile[label[i]] = False
             counters[C_DEPOSITIONS] += 1
             deposited = True
     return deposited

@@ -34,12 +34,14 @@ def all_single(label):
 
 @numba.njit(cache=True)
 def _singleton_geometry(b, r):
-    for i in range(b.x.size):
-        r.czeta[i] = b.zeta[i]
-        r.cx[i] = b.x[i]
-        r.cy[i] = b.y[i]
-        r.cxi[i] = b.rot_drag[i]
-        r.mobility[i] = 1.0 / b.zeta[i] if b.mobile[i] else 0.0
+    x, y, zeta, rot_drag, mobile = b.x, b.y, b.zeta, b.rot_drag, b.mobile
+    czeta, cx, cy, cxi, mobility = r.czeta, r.cx, r.cy, r.cxi, r.mobility
+    for i in range(x.size):
+        czeta[i] = zeta[i]
+        cx[i] = x[i]
+        cy[i] = y[i]
+        cxi[i] = rot_drag[i]
+        mobility[i] = 1.0 / zeta[i] if mobile[i] else 0.0
 
 
 @numba.njit(cache=True)
@@ -50,8 +52,8 @@ def cluster_geometry(b, x, y, r, singletons):
     if singletons:
         _singleton_geometry(b, r)
         return
-    n, label, zeta = x.size, b.label, b.zeta
-    czeta, cx, cy, cxi = r.czeta, r.cx, r.cy, r.cxi
+    n, label, zeta, rot_drag, mobile = x.size, b.label, b.zeta, b.rot_drag, b.mobile
+    czeta, cx, cy, cxi, mobility = r.czeta, r.cx, r.cy, r.cxi, r.mobility
     czeta[:] = 0.0
     cx[:] = 0.0
     cy[:] = 0.0
@@ -68,13 +70,13 @@ def cluster_geometry(b, x, y, r, singletons):
     for i in range(n):
         c = label[i]
         rx, ry = x[i] - cx[c], y[i] - cy[c]
-        cxi[c] += zeta[i] * (rx * rx + ry * ry) + b.rot_drag[i]
+        cxi[c] += zeta[i] * (rx * rx + ry * ry) + rot_drag[i]
     for i in range(n):
         c = label[i]
         # pair forces act along lines of centres through member i's centre, so the lever
         # arm of any of them about the drag centre is at most |rho_i|
         rx, ry = x[i] - cx[c], y[i] - cy[c]
-        r.mobility[i] = 1.0 / czeta[c] + (rx * rx + ry * ry) / cxi[c] if b.mobile[c] else 0.0
+        mobility[i] = 1.0 / czeta[c] + (rx * rx + ry * ry) / cxi[c] if mobile[c] else 0.0
     if r.hon[0]:
         kirkwood_riseman_geometry(b, x, y, r)
 

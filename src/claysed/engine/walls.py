@@ -15,16 +15,17 @@ import numba
 @numba.njit(cache=True)
 def external_forces(b, fx, fy):
     """Set fx, fy to gravity minus buoyancy."""
-    for i in range(b.weight.size):
+    weight = b.weight
+    for i in range(weight.size):
         fx[i] = 0.0
-        fy[i] = -b.weight[i]
+        fy[i] = -weight[i]
 
 
 @numba.njit(cache=True)
 def _singleton_walls(b, x, y, p, side, floor, top, factor):
-    radius, box_w, box_h = b.radius, p.box_w, p.box_h
+    radius, mobile, box_w, box_h = b.radius, b.mobile, p.box_w, p.box_h
     for i in range(x.size):
-        if b.mobile[i]:
+        if mobile[i]:
             if side:
                 x[i] += factor * (max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0))
             if floor or top:
@@ -45,7 +46,7 @@ def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
     if singletons:
         _singleton_walls(b, x, y, p, side, floor, top, factor)
         return
-    n, label, radius = x.size, b.label, b.radius
+    n, label, radius, mobile = x.size, b.label, b.radius, b.mobile
     for i in range(4 * n):
         push[i] = 0.0
     for i in range(n):
@@ -59,6 +60,6 @@ def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
             push[4 * c + 3] = max(push[4 * c + 3], y[i] + radius[i] - p.box_h)
     for i in range(n):
         c = label[i]
-        if b.mobile[c]:
+        if mobile[c]:
             x[i] += factor * (push[4 * c] - push[4 * c + 1])
             y[i] += factor * (push[4 * c + 2] - push[4 * c + 3])
