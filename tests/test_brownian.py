@@ -9,10 +9,12 @@ with the engine's kernels.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pandas as pd
 import pytest
 from scipy import integrate
+from scipy.stats import norm
 
 from claysed import constants, electrolyte, forces
 from claysed.engine import load_config, pairs, rng, run, simulate
@@ -55,6 +57,48 @@ def test_normals_are_standard_and_independent():
     assert abs(np.corrcoef(z[:-1], z[1:])[0, 1]) < 4 * 0.0022
     # the fourth moment of a normal is 3 (sem sqrt(96/2e5) = 0.022)
     assert abs((z**4).mean() - 3) < 4 * 0.022
+
+
+@numba.njit(cache=True)
+def _normal_counts(blocks, index, edges, tail):
+    """Counts of 4 x ``blocks`` normals (seed 11) in the bins ``edges``, and beyond +-tail."""
+    counts, beyond = np.zeros(edges.size - 1, np.int64), 0
+    for k in range(blocks):
+        for z in rng.normals4(11, k, index, rng.STREAM_MOTION):
+            counts[np.searchsorted(edges, z) - 1] += 1
+            beyond += abs(z) > tail
+    return counts, beyond
+
+
+def test_ziggurat_layers_have_equal_area():
+    # the recursion X[i+1] = sqrt(-2 ln(V / X[i] + f(X[i]))) closes: every layer's area
+    # X[i] (f(X[i+1]) - f(X[i])) and the base X[0] f(R) equal V, and the layers cover the
+    # area under f (sqrt(pi / 2)) with their wedges
+    x, f = rng._ZX, rng._ZF
+    areas = np.concatenate([[x[0] * f[1]], x[1:-1] * (f[2:] - f[1:-1])])
+    assert np.allclose(areas, rng._V, rtol=1e-11, atol=0)
+    assert x[-1] == 0 and 256 * rng._V > np.sqrt(np.pi / 2)
+
+
+def test_ziggurat_normals_follow_the_normal_law():
+    # 4e7 normals: the count in each of 200 equiprobable bins of N(0, 1) (chi-square, 199
+    # degrees of freedom: mean 199, sd 20; the bound 300 is 5 sd), and the count beyond the
+    # ziggurat's R = 3.654, which only its tail method draws: expected 2 sf(R) n = 10,321,
+    # sd 102, bound 5 sd (a tail method that lost its 7 % of rejected tries would be 7 sd
+    # low).  normal_pair is each half of the block normals4 draws, slow path included.
+    blocks = 10_000_000
+    n = 4 * blocks
+    edges = norm.ppf(np.linspace(0, 1, 201))
+    edges[0], edges[-1] = -np.inf, np.inf
+    counts, beyond = _normal_counts(blocks, 3, edges, rng._R)
+    chi2 = ((counts - n / 200) ** 2 / (n / 200)).sum()
+    assert chi2 < 300, chi2
+    expected = 2 * norm.sf(rng._R) * n
+    assert abs(beyond - expected) < 5 * np.sqrt(expected), (beyond, expected)
+    for k in range(2000):
+        quad = rng.normals4(11, k, 3, rng.STREAM_MOTION)
+        assert rng.normal_pair(11, k, 6, rng.STREAM_MOTION) == quad[:2]
+        assert rng.normal_pair(11, k, 7, rng.STREAM_MOTION) == quad[2:]
 
 
 def test_free_diffusion_msd_is_4Dt():

@@ -3,8 +3,12 @@
 A draw is a pure function of (key, counter): the Brownian integrator keys it by the run's
 seed and counts (step, cluster label, purpose), so any chunking, thread count or
 checkpoint/resume draws the same numbers.  The block function is bit-for-bit
-``numpy.random.Philox`` (tests/test_brownian.py); normals come from Box-Muller on
-53-bit uniforms in (0, 1).
+``numpy.random.Philox`` (tests/test_brownian.py).  Normals come from the ziggurat method
+(Marsaglia & Tsang 2000, 256 layers; the layout of Doornik 2005 and numpy's legacy
+generator), one normal per 64-bit word: 99 % of the words give their normal from one
+multiply and one comparison.  A word that falls in a wedge or in the tail draws what it
+needs from further blocks of the same key, counted in the fourth counter word (1, 2, ...),
+so every normal is still a pure function of (seed, step, index, stream).
 """
 
 from __future__ import annotations
@@ -61,6 +65,30 @@ def philox4x64(c0, c1, c2, c3, k0, k1):
     return c0, c1, c2, c3
 
 
+# The ziggurat: 256 layers of equal area V under f(x) = exp(-x^2 / 2), x >= 0.  Layer 0 is
+# the rectangle [0, R] x [0, f(R)] plus the tail beyond R; X[i] is the right edge of layer i
+# (X[0] = V / f(R), the width layer 0 would have as a rectangle), X[256] = 0.  R is the
+# standard 256-layer value (numpy's ziggurat_nor_r; Marsaglia & Tsang 2000, Doornik 2005):
+# with it the recursion closes (X[255] * (f(0) - f(X[255])) = V).
+_LAYERS = 256
+_R = 3.6541528853610088
+_V = _R * math.exp(-0.5 * _R * _R) + math.sqrt(math.pi / 2.0) * math.erfc(_R / math.sqrt(2.0))
+
+
+def _ziggurat_tables():
+    x = np.zeros(_LAYERS + 1)
+    x[0], x[1] = _V / math.exp(-0.5 * _R * _R), _R
+    for i in range(1, _LAYERS - 1):
+        x[i + 1] = math.sqrt(-2.0 * math.log(_V / x[i] + math.exp(-0.5 * x[i] * x[i])))
+    return x, x[1:] / x[:-1], np.exp(-0.5 * x * x)
+
+
+_ZX, _ZK, _ZF = _ziggurat_tables()  # edges, fast-accept ratio X[i+1] / X[i], f at the edges
+_S12 = np.uint64(12)
+_MASK8 = np.uint64(0xFF)
+_ONE = np.uint64(1)
+
+
 @numba.njit(cache=True)
 def _unit(word):
     """Uniform in (0, 1) from the top 53 bits of a uint64."""
@@ -76,20 +104,68 @@ def uniforms4(seed, step, index, stream):
 
 
 @numba.njit(cache=True)
+def _block(seed, step, index, stream, extra):
+    return philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(extra),
+                      np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
+
+
+@numba.njit(cache=True, inline="always")
+def _candidate(word):
+    """A word's layer i (8 bits), sign (1 bit), and x = U X[i] with U (52 bits) in [0, 1)."""
+    i = word & _MASK8
+    u = float(word >> _S12) * (1.0 / 4503599627370496.0)
+    return i, u * _ZX[i], u < _ZK[i], (word >> np.uint64(8)) & _ONE
+
+
+@numba.njit(cache=True)
+def _ziggurat_slow(word, seed, step, index, stream, slot):
+    """The normal of a word that missed its layer's rectangle: the wedge test, or Marsaglia's
+    tail method beyond R, with uniforms from the blocks (step, index, stream, 1 + slot + 4 a),
+    a = 0, 1, ...; a rejected wedge point restarts from the next word (exact: the ziggurat
+    is a rejection sampler over the union of its layers)."""
+    a = 0
+    while True:
+        i, x, fast, sign = _candidate(word)
+        if fast:
+            return -x if sign else x
+        e = _block(seed, step, index, stream, 1 + slot + 4 * a)
+        a += 1
+        if i == 0:  # the tail x > R: x = R + t, t ~ exponential(R), accepted with exp(-t^2 / 2)
+            k = 0
+            while True:
+                t = -math.log(_unit(e[0])) / _R
+                if -2.0 * math.log(_unit(e[1])) > t * t:
+                    return -(_R + t) if sign else _R + t
+                e = _block(seed, step, index, stream, 1 + slot + 4 * (a + k))
+                k += 1
+        if _ZF[i] + _unit(e[0]) * (_ZF[i + 1] - _ZF[i]) < math.exp(-0.5 * x * x):
+            return -x if sign else x
+        word = e[3]
+
+
+@numba.njit(cache=True, inline="always")
+def _normal(word, seed, step, index, stream, slot):
+    i, x, fast, sign = _candidate(word)
+    if fast:
+        return -x if sign else x
+    return _ziggurat_slow(word, seed, step, index, stream, slot)
+
+
+@numba.njit(cache=True)
 def normals4(seed, step, index, stream):
-    """Four independent standard normals (Box-Muller) for (seed, step, index, stream)."""
-    u0, u1, u2, u3 = uniforms4(seed, step, index, stream)
-    r0, r1 = math.sqrt(-2.0 * math.log(u0)), math.sqrt(-2.0 * math.log(u2))
-    return (r0 * math.cos(2.0 * math.pi * u1), r0 * math.sin(2.0 * math.pi * u1),
-            r1 * math.cos(2.0 * math.pi * u3), r1 * math.sin(2.0 * math.pi * u3))
+    """Four independent standard normals (ziggurat) for (seed, step, index, stream), one
+    from each word of the Philox block."""
+    w0, w1, w2, w3 = _block(seed, step, index, stream, 0)
+    return (_normal(w0, seed, step, index, stream, 0), _normal(w1, seed, step, index, stream, 1),
+            _normal(w2, seed, step, index, stream, 2), _normal(w3, seed, step, index, stream, 3))
 
 
 @numba.njit(cache=True)
 def normal_pair(seed, step, index, stream):
     """Two independent standard normals for (seed, step, index, stream): half of the
-    Philox block of index // 2 (Box-Muller on its uniforms 0, 1 or 2, 3), so that two
-    indices share one block."""
-    u = uniforms4(seed, step, index >> 1, stream)
-    u0, u1 = (u[0], u[1]) if index & 1 == 0 else (u[2], u[3])
-    radius = math.sqrt(-2.0 * math.log(u0))
-    return radius * math.cos(2.0 * math.pi * u1), radius * math.sin(2.0 * math.pi * u1)
+    block of index // 2 (its words 0, 1 or 2, 3: the same bits as that half of
+    :func:`normals4`), so that two indices share one block."""
+    w = _block(seed, step, index >> 1, stream, 0)
+    k = 2 * (index & 1)
+    return (_normal(w[k], seed, step, index >> 1, stream, k),
+            _normal(w[k + 1], seed, step, index >> 1, stream, k + 1))
