@@ -48,7 +48,7 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members):
     when the step is dt_brownian.  A cluster of one sphere draws no rotation: its own turn
     moves nothing (:func:`brownian_move`)."""
     full = dt == p.dt_brownian
-    n, label, mobile, hon = b.x.size, b.label, b.mobile, r.hon[0]
+    n, label, mobile, hon, hsig, hlab = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab
     fx, fy, torque, czeta, cxi = r.cfx, r.cfy, r.ctq, r.czeta, r.cxi  # (out of the records once:
     sx, sy, turn = q.cfx, q.cfy, q.ctq  # see brownian_move)
     for k in range((n + 1) // 2):
@@ -67,8 +67,8 @@ def _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members):
             if not (need0 if m == 0 else need1):
                 continue
             n1, n2 = (g0, g1) if m == 0 else (g2, g3)
-            if hon and not singletons and r.hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
-                ex, ey, eth = kirkwood_riseman_noise(r, c, p.kT, dt, n1, n2,
+            if hon and not singletons and hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
+                ex, ey, eth = kirkwood_riseman_noise(hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3], p.kT, dt, n1, n2,
                                                      normal_pair(p.seed, step, c, STREAM_ROTATION)[0])
                 sx[c] = fx[c] / czeta[c] * dt + ex
                 sy[c] = fy[c] / czeta[c] * dt + ey

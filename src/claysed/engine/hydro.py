@@ -223,18 +223,17 @@ def _store(b, x, y, r, c, members, mu):
 
 
 @numba.njit(cache=True, inline="always")
-def _lab_frame(hbody, ex, ey, fx, fy):
-    """A cluster's stored tensor row ``hbody`` rotated from its stored reference direction
-    (ex, ey) to the present one (fx, fy): lab (Mxx, Mxy, Myy, Mrr) and the rotation's
-    (cos, sin)."""
+def _lab_frame(mxx, mxy, myy, mrr, ex, ey, fx, fy):
+    """A cluster's stored tensor (mxx, mxy, myy, mrr) rotated from its stored reference
+    direction (ex, ey) to the present one (fx, fy): lab (Mxx, Mxy, Myy, Mrr) and the
+    rotation's (cos, sin)."""
     norm = math.sqrt((ex * ex + ey * ey) * (fx * fx + fy * fy))
     cs, sn = (ex * fx + ey * fy) / norm, (ex * fy - ey * fx) / norm
-    mxx, mxy, myy = hbody[0], hbody[1], hbody[2]
     # R M R^T, R = [[cs, -sn], [sn, cs]]
     lxx = cs * cs * mxx - 2.0 * cs * sn * mxy + sn * sn * myy
     lxy = cs * sn * (mxx - myy) + (cs * cs - sn * sn) * mxy
     lyy = sn * sn * mxx + 2.0 * cs * sn * mxy + cs * cs * myy
-    return lxx, lxy, lyy, hbody[3], cs, sn
+    return lxx, lxy, lyy, mrr, cs, sn
 
 
 @numba.njit(cache=True)
@@ -244,11 +243,12 @@ def kirkwood_riseman_geometry(b, x, y, r):
     lab frame (recomputed when its membership changed; the stored one rotated from its
     reference member's present direction), its centre of mobility as the drag centre, and
     the members' contact-point mobility bounds from that tensor."""
-    order, first = _members(b.label)
-    hsig, hbody, hlab, href, cx, cy, mobility = r.hsig, r.hbody, r.hlab, r.href, r.cx, r.cy, r.mobility
+    label, mobile, zeta, radius = b.label, b.mobile, b.zeta, b.radius  # (out of the records once:
+    hsig, hbody, hlab, href, cx, cy, mobility = r.hsig, r.hbody, r.hlab, r.href, r.cx, r.cy, r.mobility  # ARCHITECTURE.md)
+    order, first = _members(label)
     for c in range(x.size):
         count = first[c + 1] - first[c]
-        if b.label[c] != c or count < 2 or not b.mobile[c]:
+        if label[c] != c or count < 2 or not mobile[c]:
             hsig[c, 0] = 0 if count < 2 else hsig[c, 0]
             continue
         members = order[first[c]:first[c + 1]]
@@ -257,9 +257,10 @@ def kirkwood_riseman_geometry(b, x, y, r):
             total += k
             squares += k * k
         if hsig[c, 0] != count or hsig[c, 1] != total or hsig[c, 2] != squares:
-            _store(b, x, y, r, c, members, b.zeta[c] / (6.0 * math.pi * b.radius[c]))
+            _store(b, x, y, r, c, members, zeta[c] / (6.0 * math.pi * radius[c]))
             hsig[c, 0], hsig[c, 1], hsig[c, 2] = count, total, squares
-        mxx, mxy, myy, mrr, cs, sn = _lab_frame(hbody[c], hbody[c, 6], hbody[c, 7], x[href[c]] - x[c], y[href[c]] - y[c])
+        mxx, mxy, myy, mrr, cs, sn = _lab_frame(hbody[c, 0], hbody[c, 1], hbody[c, 2], hbody[c, 3], hbody[c, 6],
+                                                hbody[c, 7], x[href[c]] - x[c], y[href[c]] - y[c])
         hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3] = mxx, mxy, myy, mrr
         ox, oy = hbody[c, 4], hbody[c, 5]  # the centre of mobility, from the label member
         cx[c] = x[c] + cs * ox - sn * oy
@@ -276,25 +277,28 @@ def kirkwood_riseman_geometry(b, x, y, r):
 def kirkwood_riseman_rates(b, r):
     """Net force and torque (r.cfx, r.cfy, r.ctq about the centre of mobility) of every
     cluster with a stored tensor turned into its rates, kept in effective-force form."""
-    for c in range(b.x.size):
-        if b.label[c] != c or r.hsig[c, 0] < 2 or not b.mobile[c]:
+    label, mobile, hsig, hlab, czeta, cxi = b.label, b.mobile, r.hsig, r.hlab, r.czeta, r.cxi
+    cfx, cfy, ctq = r.cfx, r.cfy, r.ctq
+    for c in range(label.size):
+        if label[c] != c or hsig[c, 0] < 2 or not mobile[c]:
             continue
-        fx, fy = r.cfx[c], r.cfy[c]
-        r.cfx[c] = r.czeta[c] * (r.hlab[c, 0] * fx + r.hlab[c, 1] * fy)
-        r.cfy[c] = r.czeta[c] * (r.hlab[c, 1] * fx + r.hlab[c, 2] * fy)
-        r.ctq[c] = r.cxi[c] * r.hlab[c, 3] * r.ctq[c]
+        fx, fy = cfx[c], cfy[c]
+        cfx[c] = czeta[c] * (hlab[c, 0] * fx + hlab[c, 1] * fy)
+        cfy[c] = czeta[c] * (hlab[c, 1] * fx + hlab[c, 2] * fy)
+        ctq[c] = cxi[c] * hlab[c, 3] * ctq[c]
 
 
-@numba.njit(cache=True)
-def kirkwood_riseman_noise(r, c, kT, dt, n1, n2, n3):
-    """Brownian displacement (x, y, angle) of cluster c's centre of mobility with
-    covariance 2 kT dt M: the Cholesky factor of the 2x2 translation block times (n1, n2),
-    and sqrt(2 kT dt Mrr) n3 (no coupling about the centre of mobility)."""
+@numba.njit(cache=True, inline="always")
+def kirkwood_riseman_noise(mxx, mxy, myy, mrr, kT, dt, n1, n2, n3):
+    """Brownian displacement (x, y, angle) of a cluster's centre of mobility with
+    covariance 2 kT dt M, M its lab-frame tensor (r.hlab[c]): the Cholesky factor of the
+    2x2 translation block times (n1, n2), and sqrt(2 kT dt Mrr) n3 (no coupling about the
+    centre of mobility)."""
     s = math.sqrt(2.0 * kT * dt)
-    l11 = math.sqrt(r.hlab[c, 0])
-    l21 = r.hlab[c, 1] / l11
-    l22 = math.sqrt(max(r.hlab[c, 2] - l21 * l21, 0.0))
-    return s * l11 * n1, s * (l21 * n1 + l22 * n2), s * math.sqrt(r.hlab[c, 3]) * n3
+    l11 = math.sqrt(mxx)
+    l21 = mxy / l11
+    l22 = math.sqrt(max(myy - l21 * l21, 0.0))
+    return s * l11 * n1, s * (l21 * n1 + l22 * n2), s * math.sqrt(mrr) * n3
 
 
 # ----------------------------------------------------------------------------------------
@@ -336,17 +340,17 @@ def beta_and_slope(gap, r1, r2, cutoff):
 def _mobilities(b, r):
     """Per cluster root c, a row (kind, a, b, c, d): _DEPOSITED; _FREE with (czeta, 0, czeta,
     cxi); _TENSOR with its Kirkwood-Riseman tensor (Mxx, Mxy, Myy, Mrr) in the lab frame."""
-    n = b.x.size
+    n, label, mobile, hon, hsig, hlab, czeta, cxi = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab, r.czeta, r.cxi
     mob = np.zeros((n, 5))
     for c in range(n):
-        if b.label[c] != c:
+        if label[c] != c:
             continue
-        if not b.mobile[c]:
+        if not mobile[c]:
             mob[c, 0] = _DEPOSITED
-        elif r.hon[0] and r.hsig[c, 0] >= 2:
-            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _TENSOR, r.hlab[c, 0], r.hlab[c, 1], r.hlab[c, 2], r.hlab[c, 3]
+        elif hon and hsig[c, 0] >= 2:
+            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _TENSOR, hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3]
         else:
-            mob[c, 0], mob[c, 1], mob[c, 3], mob[c, 4] = _FREE, r.czeta[c], r.czeta[c], r.cxi[c]
+            mob[c, 0], mob[c, 1], mob[c, 3], mob[c, 4] = _FREE, czeta[c], czeta[c], cxi[c]
     return mob
 
 
@@ -375,13 +379,17 @@ def _lubricated_pairs(b, x, y, r, nl, p):
     """The listed pairs of two clusters, not both deposited, with inner_gap <= gap < cutoff
     and beta > 1, in list order: (count, clusters[k] = (c_i, c_j), geo[k] = (n_x, n_y, lever
     arms of i and j from their drag centres, summed normal mobility m, beta, d(1/beta)/dgap,
-    centre distance), mobility table of :func:`_mobilities`)."""
+    centre distance), mobility table of :func:`_mobilities`).  nl.gap must hold the gaps at
+    (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
+    skipped): a pair whose gap there is beyond the cutoff is passed over unread."""
     mob = _mobilities(b, r)
-    start, idx, label, radius, cx, cy = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy
+    start, idx, label, radius, cx, cy, gaps = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap
     clusters, geo = np.empty((idx.size, 2), np.int64), np.empty((idx.size, 10))
     count = 0
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
+            if gaps[t] >= p.cutoff:
+                continue
             j = idx[t]
             ci, cj = label[i], label[j]
             if ci == cj or (mob[ci, 0] == _DEPOSITED and mob[cj, 0] == _DEPOSITED):
@@ -439,13 +447,13 @@ def _sweep(count, clusters, geo, mob, keep, extra, ux, uy, om):
 @numba.njit(cache=True)
 def _rates(b, r, scale, singletons):
     """Per cluster root: (vx, vy, omega) times ``scale`` from the effective-force rates."""
-    n = b.x.size
+    n, label, mobile, cfx, cfy, ctq, czeta, cxi = b.x.size, b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     ux, uy, om = np.zeros(n), np.zeros(n), np.zeros(n)
     for c in range(n):
-        if b.label[c] == c and b.mobile[c]:
-            ux[c] = r.cfx[c] / r.czeta[c] * scale
-            uy[c] = r.cfy[c] / r.czeta[c] * scale
-            om[c] = 0.0 if singletons else r.ctq[c] / r.cxi[c] * scale
+        if label[c] == c and mobile[c]:
+            ux[c] = cfx[c] / czeta[c] * scale
+            uy[c] = cfy[c] / czeta[c] * scale
+            om[c] = 0.0 if singletons else ctq[c] / cxi[c] * scale
     return ux, uy, om
 
 
@@ -462,11 +470,12 @@ def lubricate(b, x, y, r, nl, p, singletons):
     count, clusters, geo, mob = _lubricated_pairs(b, x, y, r, nl, p)
     keep = 1.0 / geo[:count, 7]
     largest = _sweep(count, clusters, geo, mob, keep, np.zeros(count), ux, uy, om)
+    label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
-        if b.label[c] == c and b.mobile[c]:
-            r.cfx[c] = r.czeta[c] * ux[c]
-            r.cfy[c] = r.czeta[c] * uy[c]
-            r.ctq[c] = 0.0 if singletons else r.cxi[c] * om[c]
+        if label[c] == c and mobile[c]:
+            cfx[c] = czeta[c] * ux[c]
+            cfy[c] = czeta[c] * uy[c]
+            ctq[c] = 0.0 if singletons else cxi[c] * om[c]
     return largest
 
 
@@ -480,19 +489,20 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
     divergence of the pair's relative mobility in a plane)."""
     r, q = w.rig, w.rig_p
     dx, dy, dth = _rates(b, r, dt, singletons)
-    ex, ey, eth = np.zeros(b.x.size), np.zeros(b.x.size), np.zeros(b.x.size)
-    for c in range(b.x.size):
-        if b.label[c] == c and b.mobile[c]:
-            ex[c], ey[c], eth[c] = q.cfx[c] - dx[c], q.cfy[c] - dy[c], q.ctq[c] - dth[c]
+    n, label, mobile, sx, sy, turn = b.x.size, b.label, b.mobile, q.cfx, q.cfy, q.ctq
+    ex, ey, eth = np.zeros(n), np.zeros(n), np.zeros(n)
+    for c in range(n):
+        if label[c] == c and mobile[c]:
+            ex[c], ey[c], eth[c] = sx[c] - dx[c], sy[c] - dy[c], turn[c] - dth[c]
     count, clusters, geo, mob = _lubricated_pairs(b, b.x, b.y, r, nl, p)
     beta = geo[:count, 7]
     divergence = p.kT * dt * (geo[:count, 8] + (1.0 / beta - 1.0) / geo[:count, 9])
     _sweep(count, clusters, geo, mob, 1.0 / beta, divergence, dx, dy, dth)
     _sweep(count, clusters, geo, mob, 1.0 / np.sqrt(beta), np.zeros(count), ex, ey, eth)
-    for c in range(b.x.size):
-        if b.label[c] == c and b.mobile[c]:
-            q.cfx[c], q.cfy[c] = dx[c] + ex[c], dy[c] + ey[c]
-            q.ctq[c] = 0.0 if singletons else dth[c] + eth[c]
+    for c in range(n):
+        if label[c] == c and mobile[c]:
+            sx[c], sy[c] = dx[c] + ex[c], dy[c] + ey[c]
+            turn[c] = 0.0 if singletons else dth[c] + eth[c]
 
 
 @numba.njit(cache=True)
