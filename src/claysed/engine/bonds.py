@@ -87,9 +87,10 @@ def primary_minimum_gap(gap, r1, r2, psi1, psi2, p):
 @numba.njit(cache=True)
 def _mark_bonded(b, i, j, t):
     """Record time t as the bond time of every member of i's and j's clusters not yet bonded."""
-    for k in range(b.x.size):
-        if (b.label[k] == b.label[i] or b.label[k] == b.label[j]) and math.isnan(b.bond_time[k]):
-            b.bond_time[k] = t
+    label, bond_time, li, lj = b.label, b.bond_time, b.label[i], b.label[j]
+    for k in range(label.size):
+        if (label[k] == li or label[k] == lj) and math.isnan(bond_time[k]):
+            bond_time[k] = t
 
 
 @numba.njit(cache=True)

@@ -119,7 +119,7 @@ def member_velocities(b, x, y, g, cfx, cfy, ctq, vx, vy, singletons):
     """Each particle's velocity V_c + omega_c x rho_i, V_c = F_c / zeta_c and
     omega_c = T_c / xi_c, with the drag geometry of g and the net force and torque
     (cfx, cfy, ctq); zero for deposited clusters."""
-    label, mobile, cx, cy, czeta = b.label, b.mobile, g.cx, g.cy, g.czeta
+    label, mobile, cx, cy, czeta, cxi = b.label, b.mobile, g.cx, g.cy, g.czeta, g.cxi
     if singletons:
         for i in range(x.size):
             vx[i] = cfx[i] / czeta[i] if mobile[i] else 0.0
@@ -127,7 +127,7 @@ def member_velocities(b, x, y, g, cfx, cfy, ctq, vx, vy, singletons):
         return
     for i in range(x.size):
         c = label[i]
-        w = ctq[c] / g.cxi[c] if mobile[c] else 0.0
+        w = ctq[c] / cxi[c] if mobile[c] else 0.0
         vx[i] = cfx[c] / czeta[c] - w * (y[i] - cy[c]) if mobile[c] else 0.0
         vy[i] = cfy[c] / czeta[c] + w * (x[i] - cx[c]) if mobile[c] else 0.0
 
@@ -136,30 +136,31 @@ def member_velocities(b, x, y, g, cfx, cfy, ctq, vx, vy, singletons):
 def move_clusters(b, x, y, r, dt, singletons):
     """Rotate each mobile cluster about its drag centre by omega dt and translate it by
     V dt, from the net force and torque in r; positions (x, y) are updated in place."""
-    label, mobile, cx, cy, czeta = b.label, b.mobile, r.cx, r.cy, r.czeta
+    label, mobile, cx, cy, czeta, cxi, cfx, cfy, ctq = b.label, b.mobile, r.cx, r.cy, r.czeta, r.cxi, r.cfx, r.cfy, r.ctq
     if singletons:  # a particle turning about its own centre stays put
         for i in range(x.size):
             if mobile[i]:
-                x[i] = cx[i] + r.cfx[i] / czeta[i] * dt
-                y[i] = cy[i] + r.cfy[i] / czeta[i] * dt
+                x[i] = cx[i] + cfx[i] / czeta[i] * dt
+                y[i] = cy[i] + cfy[i] / czeta[i] * dt
         return
     for i in range(x.size):
         c = label[i]
         if not mobile[c]:
             continue
-        theta = r.ctq[c] / r.cxi[c] * dt
+        theta = ctq[c] / cxi[c] * dt
         ct, st = math.cos(theta), math.sin(theta)
         rx, ry = x[i] - cx[c], y[i] - cy[c]
-        x[i] = cx[c] + r.cfx[c] / czeta[c] * dt + ct * rx - st * ry
-        y[i] = cy[c] + r.cfy[c] / czeta[c] * dt + st * rx + ct * ry
+        x[i] = cx[c] + cfx[c] / czeta[c] * dt + ct * rx - st * ry
+        y[i] = cy[c] + cfy[c] / czeta[c] * dt + st * rx + ct * ry
 
 
 @numba.njit(cache=True, inline="always")
 def _translate(b, c, sx, sy):
-    for k in range(b.x.size):
-        if b.label[k] == c:
-            b.x[k] += sx
-            b.y[k] += sy
+    x, y, label = b.x, b.y, b.label
+    for k in range(x.size):
+        if label[k] == c:
+            x[k] += sx
+            y[k] += sy
 
 
 @numba.njit(cache=True)
@@ -195,12 +196,12 @@ def close_to_gap(b, i, j, target, p, lone):
 @numba.njit(cache=True, inline="always")
 def _drags(b, ci, cj):
     """Summed Stokes drags of clusters ci and cj (kg/s)."""
-    zi, zj = 0.0, 0.0
-    for k in range(b.x.size):
-        if b.label[k] == ci:
-            zi += b.zeta[k]
-        elif b.label[k] == cj:
-            zj += b.zeta[k]
+    zi, zj, label, zeta = 0.0, 0.0, b.label, b.zeta
+    for k in range(label.size):
+        if label[k] == ci:
+            zi += zeta[k]
+        elif label[k] == cj:
+            zj += zeta[k]
     return zi, zj
 
 

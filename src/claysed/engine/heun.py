@@ -127,20 +127,22 @@ def choose_step(b, p, nl, r, rate, closest, t, t_end, counters, fault):
 def _average_rates(b, r, q):
     """Heun's trapezoidal average of the start (r) and predicted (q) net force and angular
     velocity of each cluster, into q (the torque as T = xi_start omega)."""
-    for c in range(b.x.size):
-        if b.label[c] == c:
-            q.cfx[c] = 0.5 * (r.cfx[c] + q.cfx[c])
-            q.cfy[c] = 0.5 * (r.cfy[c] + q.cfy[c])
-            q.ctq[c] = 0.5 * (r.ctq[c] / r.cxi[c] + q.ctq[c] / q.cxi[c]) * r.cxi[c]
+    label, rfx, rfy, rtq, rxi, qfx, qfy, qtq, qxi = b.label, r.cfx, r.cfy, r.ctq, r.cxi, q.cfx, q.cfy, q.ctq, q.cxi
+    for c in range(label.size):
+        if label[c] == c:
+            qfx[c] = 0.5 * (rfx[c] + qfx[c])
+            qfy[c] = 0.5 * (rfy[c] + qfy[c])
+            qtq[c] = 0.5 * (rtq[c] / rxi[c] + qtq[c] / qxi[c]) * rxi[c]
 
 
 @numba.njit(cache=True)
 def _accept_rates(b, r, q):
-    for c in range(b.x.size):
-        if b.label[c] == c:
-            r.cfx[c] = q.cfx[c]
-            r.cfy[c] = q.cfy[c]
-            r.ctq[c] = q.ctq[c]
+    label, rfx, rfy, rtq, qfx, qfy, qtq = b.label, r.cfx, r.cfy, r.ctq, q.cfx, q.cfy, q.ctq
+    for c in range(label.size):
+        if label[c] == c:
+            rfx[c] = qfx[c]
+            rfy[c] = qfy[c]
+            rtq[c] = qtq[c]
 
 
 @numba.njit(cache=True)

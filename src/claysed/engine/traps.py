@@ -172,26 +172,27 @@ def add_trap(t, i, j, release, fate):
 @numba.njit(cache=True)
 def merge_cores(t, i, j):
     """Particles i and j are now permanently bonded: one core, labelled by the lower root."""
-    a, b = t.core[i], t.core[j]
+    core = t.core
+    a, b = core[i], core[j]
     keep, gone = min(a, b), max(a, b)
-    for k in range(t.core.size):
-        if t.core[k] == gone:
-            t.core[k] = keep
+    for k in range(core.size):
+        if core[k] == gone:
+            core[k] = keep
 
 
 @numba.njit(cache=True)
 def _side(label, t, start, c):
     """Members of cluster c reachable from particle ``start`` through its core and the
     remaining trap bonds (bool mask)."""
-    core, n = t.core, label.size
+    core, n, ti, tj, count = t.core, label.size, t.i, t.j, t.count[0]
     side = np.zeros(n, np.bool_)
     for k in range(n):
         side[k] = core[k] == core[start]
     grown = True
     while grown:
         grown = False
-        for e in range(t.count[0]):
-            a, b = t.i[e], t.j[e]
+        for e in range(count):
+            a, b = ti[e], tj[e]
             if label[a] != c or side[a] == side[b]:
                 continue
             new = core[b] if side[a] else core[a]
@@ -211,16 +212,17 @@ def split(b, t, e):
     last = t.count[0] - 1
     t.i[e], t.j[e], t.release[e], t.fate[e] = t.i[last], t.j[last], t.release[last], t.fate[last]
     t.count[0] = last
-    side = _side(b.label, t, i, c)
+    label = b.label
+    side = _side(label, t, i, c)
     low_in, low_out = -1, -1
-    for k in range(b.x.size):
-        if b.label[k] == c:
+    for k in range(label.size):
+        if label[k] == c:
             if side[k] and low_in < 0:
                 low_in = k
             elif not side[k] and low_out < 0:
                 low_out = k
-    for k in range(b.x.size):
-        if b.label[k] == c:
-            b.label[k] = low_in if side[k] else low_out
+    for k in range(label.size):
+        if label[k] == c:
+            label[k] = low_in if side[k] else low_out
     b.mobile[low_in] = True
     b.mobile[low_out] = True
