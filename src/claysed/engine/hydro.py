@@ -251,13 +251,13 @@ def kirkwood_riseman_geometry(b, x, y, r):
         if label[c] != c or count < 2 or not mobile[c]:
             hsig[c, 0] = 0 if count < 2 else hsig[c, 0]
             continue
-        members = order[first[c]:first[c + 1]]
+        lo, hi = first[c], first[c + 1]  # (indices, not a slice: a view per cluster costs a reference count)
         total, squares = 0, 0
-        for k in members:
-            total += k
-            squares += k * k
+        for m in range(lo, hi):
+            total += order[m]
+            squares += order[m] * order[m]
         if hsig[c, 0] != count or hsig[c, 1] != total or hsig[c, 2] != squares:
-            _store(b, x, y, r, c, members, zeta[c] / (6.0 * math.pi * radius[c]))
+            _store(b, x, y, r, c, order[lo:hi], zeta[c] / (6.0 * math.pi * radius[c]))
             hsig[c, 0], hsig[c, 1], hsig[c, 2] = count, total, squares
         mxx, mxy, myy, mrr, cs, sn = _lab_frame(hbody[c, 0], hbody[c, 1], hbody[c, 2], hbody[c, 3], hbody[c, 6],
                                                 hbody[c, 7], x[href[c]] - x[c], y[href[c]] - y[c])
@@ -265,7 +265,8 @@ def kirkwood_riseman_geometry(b, x, y, r):
         ox, oy = hbody[c, 4], hbody[c, 5]  # the centre of mobility, from the label member
         cx[c] = x[c] + cs * ox - sn * oy
         cy[c] = y[c] + sn * ox + cs * oy
-        for k in members:
+        for m in range(lo, hi):
+            k = order[m]
             # largest mobility of member k's centre along any in-plane direction n:
             # g^T M g, g = (n, rho x n), the top eigenvalue of M_tt + Mrr [rho_y^2, -rho_x rho_y; ., rho_x^2]
             rx, ry = x[k] - cx[c], y[k] - cy[c]
