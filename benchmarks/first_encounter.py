@@ -1,0 +1,119 @@
+"""What a first encounter costs in Brownian mode: the per-pair barrier quadratures.
+
+    .venv/bin/python benchmarks/first_encounter.py               # 1 mM, dt = 1e-4 s, N = 10^5
+    .venv/bin/python benchmarks/first_encounter.py --dt 1e-5 --steps 40
+
+A pair that reaches the inner gap for the first time costs the zone's quadratures
+(``traps.well_of`` with bonding on, then ``barrier.capture_probability`` when the zone
+holds no well); both are cached per particle pair (``w.traps.wells``, ``w.splitting``).
+
+* **per call**: CPU time of each kernel over 4,000 pairs drawn from the run's particles
+  (the paper's sizes, 1 mM / 50 mV, the inner gap the step implies), each kernel timed on
+  its own after compiling.
+* **per step**: the N-particle run (the paper system, one thread) for ``--steps`` steps;
+  the number of distinct pairs decided (cached entries at the end) per step, and their
+  cost at the per-call time, against the run's CPU time per step (the first steps include
+  the setup: the run's CPU time is that of the whole ``simulate`` call).
+
+Prints the machine load (1-minute average).  Never asserts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+
+def _config(n: int, steps: int, dt: float):
+    from claysed.engine import load_config
+
+    return load_config({"physics": {"brownian": True, "ionic_strength": 0.001},
+                        "particles": {"num_particles": n},
+                        "numerics": {"duration": steps * dt, "frame_interval": steps * dt, "brownian_time_step": dt}})
+
+
+def per_call(dt: float, pairs: int = 4000) -> dict[str, float]:
+    """CPU seconds per call of each first-encounter kernel, over ``pairs`` random pairs."""
+    from claysed.engine import barrier, initial, traps
+    from claysed.engine import state as engine_state
+
+    cfg = _config(pairs, 1, dt)
+    st = initial.make_initial_state(cfg)
+    p = engine_state.make_params(cfg, st.box_width, st.box_height)
+    h_q = barrier.inner_gap(cfg, st.radius, st.surface_potential, p)
+    p = engine_state.make_params(cfg, st.box_width, st.box_height, inner_gap=h_q)
+    rng = np.random.default_rng(1)
+    i, j = rng.integers(0, st.radius.size, pairs), rng.integers(0, st.radius.size, pairs)
+    r, psi = st.radius, st.surface_potential
+    kernels = {"traps.well_of": lambda a, b: traps.well_of(r[a], r[b], psi[a], psi[b], p),
+               "barrier.capture_probability": lambda a, b: barrier.capture_probability(
+                   r[a], r[b], psi[a], psi[b], p.capture_gap, p.inner_gap, p.release_gap, p)}
+    if hasattr(barrier, "zone"):  # the shared one-profile kernel, when present
+        kernels["barrier.zone"] = lambda a, b: barrier.zone(r[a], r[b], psi[a], psi[b], p)
+    out = {"inner_gap": h_q}
+    for name, f in kernels.items():
+        f(0, 1)  # compile
+        cpu = time.process_time()
+        for a, b in zip(i, j):
+            f(a, b)
+        out[name] = (time.process_time() - cpu) / pairs
+    return out
+
+
+def per_step(n: int, steps: int, dt: float) -> dict[str, float]:
+    """Distinct pairs decided per step in an n-particle run (the Work record is captured
+    from the run's setup)."""
+    from claysed.engine import simulate
+    from claysed.engine import state as engine_state
+
+    captured = []
+    original = engine_state.new_work
+
+    def keep(label):
+        w = original(label)
+        captured.append(w)
+        return w
+
+    simulate(_config(50, 5, dt), progress=False)  # compile
+    engine_state.new_work = keep
+    try:
+        cpu = time.process_time()
+        traj = simulate(_config(n, steps, dt), progress=False, threads=1)
+        cpu = time.process_time() - cpu
+    finally:
+        engine_state.new_work = original
+    w = captured[-1]
+    keys = set(w.splitting.keys()) | set(w.traps.wells.keys())
+    c = traj.counters
+    return {"cpu_per_step": cpu / c["steps"], "pairs": len(keys), "wells": len(w.traps.wells),
+            "splitting": len(w.splitting), "steps": c["steps"],
+            "decisions": c["barrier_captures"] + c["barrier_escapes"] + c["trap_bonds"]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dt", type=float, default=1e-4, help="numerics.brownian_time_step [s]")
+    parser.add_argument("--n", type=int, default=100_000, help="particles of the per-step run")
+    parser.add_argument("--steps", type=int, default=20, help="steps of the per-step run")
+    args = parser.parse_args()
+    load = os.getloadavg()[0]
+    calls = per_call(args.dt)
+    print(f"1 mM / 50 mV, dt = {args.dt:g} s, inner gap {calls.pop('inner_gap') * 1e9:.1f} nm; load {load:.2f}")
+    for name, seconds in calls.items():
+        print(f"  {name:<30} {seconds * 1e6:8.2f} us CPU per call")
+    s = per_step(args.n, args.steps, args.dt)
+    cost = s["wells"] * calls["traps.well_of"] + s["splitting"] * calls["barrier.capture_probability"]
+    if "barrier.zone" in calls:
+        cost = s["pairs"] * calls["barrier.zone"]
+    print(f"N = {args.n}, {s['steps']} steps, 1 thread: {s['cpu_per_step'] * 1e3:.1f} ms CPU per step "
+          f"({s['cpu_per_step'] / args.n * 1e9:.0f} ns per particle-step, setup included); "
+          f"{s['decisions']} decisions, {s['pairs']} distinct pairs ({s['pairs'] / s['steps']:.0f} per step), "
+          f"their quadratures {cost / s['steps'] * 1e3:.1f} ms per step "
+          f"({cost / s['steps'] / args.n * 1e9:.0f} ns per particle-step); load {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()
