@@ -9,7 +9,7 @@ holds no well); both are cached per particle pair (``w.traps.wells``, ``w.splitt
 
 * **per call**: CPU time of each kernel over 4,000 pairs drawn from the run's particles
   (the paper's sizes, 1 mM / 50 mV, the inner gap the step implies), each kernel timed on
-  its own after compiling.
+  its own after compiling, in a Numba loop (as the engine calls them).
 * **per step**: the N-particle run (the paper system, one thread) for ``--steps`` steps;
   the number of distinct pairs decided (cached entries at the end) per step, and their
   cost at the per-call time, against the run's CPU time per step (the first steps include
@@ -35,9 +35,34 @@ def _config(n: int, steps: int, dt: float):
                         "numerics": {"duration": steps * dt, "frame_interval": steps * dt, "brownian_time_step": dt}})
 
 
+def _kernel_loops():
+    """Numba loops that call each kernel over arrays of pairs (timed inside Numba: a call
+    from Python would add the unboxing of Params)."""
+    import numba
+
+    from claysed.engine import barrier, traps
+
+    @numba.njit
+    def wells(r, psi, i, j, p):
+        t = 0.0
+        for k in range(i.size):
+            t += traps.well_of(r[i[k]], r[j[k]], psi[i[k]], psi[j[k]], p)[0]
+        return t
+
+    @numba.njit
+    def capture(r, psi, i, j, p):
+        t = 0.0
+        for k in range(i.size):
+            t += barrier.capture_probability(r[i[k]], r[j[k]], psi[i[k]], psi[j[k]], p.capture_gap, p.inner_gap,
+                                             p.release_gap, p)
+        return t
+
+    return {"traps.well_of": wells, "barrier.capture_probability": capture}
+
+
 def per_call(dt: float, pairs: int = 4000) -> dict[str, float]:
     """CPU seconds per call of each first-encounter kernel, over ``pairs`` random pairs."""
-    from claysed.engine import barrier, initial, traps
+    from claysed.engine import barrier, initial
     from claysed.engine import state as engine_state
 
     cfg = _config(pairs, 1, dt)
@@ -47,18 +72,11 @@ def per_call(dt: float, pairs: int = 4000) -> dict[str, float]:
     p = engine_state.make_params(cfg, st.box_width, st.box_height, inner_gap=h_q)
     rng = np.random.default_rng(1)
     i, j = rng.integers(0, st.radius.size, pairs), rng.integers(0, st.radius.size, pairs)
-    r, psi = st.radius, st.surface_potential
-    kernels = {"traps.well_of": lambda a, b: traps.well_of(r[a], r[b], psi[a], psi[b], p),
-               "barrier.capture_probability": lambda a, b: barrier.capture_probability(
-                   r[a], r[b], psi[a], psi[b], p.capture_gap, p.inner_gap, p.release_gap, p)}
-    if hasattr(barrier, "zone"):  # the shared one-profile kernel, when present
-        kernels["barrier.zone"] = lambda a, b: barrier.zone(r[a], r[b], psi[a], psi[b], p)
     out = {"inner_gap": h_q}
-    for name, f in kernels.items():
-        f(0, 1)  # compile
+    for name, loop in _kernel_loops().items():
+        loop(st.radius, st.surface_potential, i[:2], j[:2], p)  # compile
         cpu = time.process_time()
-        for a, b in zip(i, j):
-            f(a, b)
+        loop(st.radius, st.surface_potential, i, j, p)
         out[name] = (time.process_time() - cpu) / pairs
     return out
 
@@ -106,8 +124,6 @@ def main() -> None:
         print(f"  {name:<30} {seconds * 1e6:8.2f} us CPU per call")
     s = per_step(args.n, args.steps, args.dt)
     cost = s["wells"] * calls["traps.well_of"] + s["splitting"] * calls["barrier.capture_probability"]
-    if "barrier.zone" in calls:
-        cost = s["pairs"] * calls["barrier.zone"]
     print(f"N = {args.n}, {s['steps']} steps, 1 thread: {s['cpu_per_step'] * 1e3:.1f} ms CPU per step "
           f"({s['cpu_per_step'] / args.n * 1e9:.0f} ns per particle-step, setup included); "
           f"{s['decisions']} decisions, {s['pairs']} distinct pairs ({s['pairs'] / s['steps']:.0f} per step), "
