@@ -31,47 +31,135 @@ from claysed.engine.hydro import lubrication_beta
 from claysed.engine.laws import net_pair_energy, net_pair_force
 from claysed.engine.state import RELEASE_FACTOR
 
-_NODES = 192  # quadrature nodes per segment ([h_a, h_q] and [h_q, h_out]), geometric
+# Adaptive Gauss-Kronrod (7/15 points, QUADPACK's nodes) on s = log(gap).  The integrand
+# exp(U/kT) of a barrier of hundreds of kT is a peak a tenth of a unit of s wide; elsewhere it
+# is smooth or negligible.  A first look (_COARSE + 1 nodes) finds where the log-integrand is
+# within _RELEVANT of its largest value; the first-pass panels are _PANELS equal ones over that
+# range (widened by a coarse cell each side) and one panel for each remainder.  A panel is
+# accepted when |K15 - G7| <= QUAD_RTOL times the first pass's estimate of the whole integral
+# (K15's own error is far smaller than that difference for a smooth integrand), else halved,
+# down to _MIN_WIDTH in s.
+QUAD_RTOL = 1e-8
+_PANELS = 4  # first-pass panels over the relevant range
+_COARSE = 24  # intervals of the first look
+_RELEVANT = 40.0  # the first look's range: log-integrand within this of its largest node
+_SMOOTH = 0.5  # an integral over less than this (in s) starts from one panel, no first look
+_MIN_WIDTH = 1e-6  # in s = log(gap): a panel is not halved further
+_STACK = 64  # pending panels (depth-first halving: at most a few dozen)
+_XGK = np.array([0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                 0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                 0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                 0.207784955007898467600689403773245, 0.0])
+_WGK = np.array([0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                 0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                 0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                 0.204432940075298892414161999234649, 0.209482141084727828012999174891714])
+_WG = np.array([0.0, 0.129484966168869693270611432679082, 0.0, 0.279705391489276667901467771423780,
+                0.0, 0.381830050505118944950369775488975, 0.0, 0.417959183673469387755102040816327])
+
+
+@numba.njit(cache=True, inline="always")
+def log_g(s, r1, r2, psi1, psi2, p):
+    """log of g(h) dh/ds = exp(U/kT) beta(h) h / (r1 + r2 + h) at h = exp(s) (beta = 1
+    without lubrication: D(h) = (D1 + D2) / beta(h), so g carries beta)."""
+    h = math.exp(s)
+    v = net_pair_energy(h, r1, r2, psi1, psi2, p) / p.kT + s - math.log(r1 + r2 + h)
+    if p.lubrication:
+        v += math.log(lubrication_beta(h, r1, r2, p.cutoff))
+    return v
 
 
 @numba.njit(cache=True)
-def _log_integral(lo, hi, rsum, r1, r2, psi1, psi2, p, shift):
-    """log of int_lo^hi exp(U/kT - shift) beta(h) / (rsum + h) dh (beta = 1 without
-    lubrication) by the trapezoid rule on a
-    geometric grid (dense where U varies fastest, near contact)."""
-    ratio = (hi / lo) ** (1.0 / (_NODES - 1))
-    total, h_prev, f_prev = 0.0, lo, 0.0
-    for k in range(_NODES):
-        h = lo * ratio**k if k < _NODES - 1 else hi
-        f = math.exp(net_pair_energy(h, r1, r2, psi1, psi2, p) / p.kT - shift) / (rsum + h)
-        if p.lubrication:  # D(h) = (D1 + D2) / beta(h): g carries beta
-            f *= lubrication_beta(h, r1, r2, p.cutoff)
-        if k > 0:
-            total += 0.5 * (f + f_prev) * (h - h_prev)
-        h_prev, f_prev = h, f
-    return math.log(total) if total > 0.0 else -np.inf
+def _panel(a, b, r1, r2, psi1, psi2, p, vals):
+    """One Gauss-Kronrod panel [a, b] in s: (m, K15, |K15 - G7|), both scaled by exp(-m),
+    m the largest log-integrand on its nodes (``vals``: scratch of 15)."""
+    c, half = 0.5 * (a + b), 0.5 * (b - a)
+    for k in range(7):
+        vals[2 * k] = log_g(c - half * _XGK[k], r1, r2, psi1, psi2, p)
+        vals[2 * k + 1] = log_g(c + half * _XGK[k], r1, r2, psi1, psi2, p)
+    vals[14] = log_g(c, r1, r2, psi1, psi2, p)
+    m = vals.max()
+    kron, gauss = _WGK[7] * math.exp(vals[14] - m), _WG[7] * math.exp(vals[14] - m)
+    for k in range(7):
+        pair = math.exp(vals[2 * k] - m) + math.exp(vals[2 * k + 1] - m)
+        kron += _WGK[k] * pair
+        gauss += _WG[k] * pair
+    return m, kron * half, abs(kron - gauss) * half
+
+
+@numba.njit(cache=True, inline="always")
+def log_add(x, y):
+    """log(exp(x) + exp(y)) without overflow."""
+    if x == -np.inf:
+        return y
+    hi = max(x, y)
+    return hi + math.log(math.exp(x - hi) + math.exp(y - hi))
 
 
 @numba.njit(cache=True)
-def _max_exponent(lo, hi, r1, r2, psi1, psi2, p):
-    """Largest U/kT on the nodes of [lo, hi] (the shift that keeps exp() finite)."""
-    ratio = (hi / lo) ** (1.0 / (_NODES - 1))
-    m = -np.inf
-    for k in range(_NODES):
-        m = max(m, net_pair_energy(lo * ratio**k, r1, r2, psi1, psi2, p) / p.kT)
-    return m
+def _first_edges(a, b, r1, r2, psi1, psi2, p):
+    """Edges (in s) of the first-pass panels on [a, b] (module notes)."""
+    if b - a <= _SMOOTH:
+        return np.array([a, b])
+    ds = (b - a) / _COARSE
+    phi = np.empty(_COARSE + 1)
+    for k in range(_COARSE + 1):
+        phi[k] = log_g(a + k * ds, r1, r2, psi1, psi2, p)
+    keep = np.nonzero(phi >= phi.max() - _RELEVANT)[0]
+    lo, hi = a + max(keep[0] - 1, 0) * ds, a + min(keep[-1] + 1, _COARSE) * ds
+    edges = [a] if lo > a else [lo]
+    for k in range(1, _PANELS + 1):
+        edges.append(lo + (hi - lo) * k / _PANELS)
+    if hi < b:
+        edges.append(b)
+    edges[-1] = b
+    return np.array(edges)
+
+
+@numba.njit(cache=True)
+def log_zone_integral(lo, hi, r1, r2, psi1, psi2, p):
+    """log of int_lo^hi exp(U/kT) beta(h) / (r1 + r2 + h) dh (0 < lo < hi, m) by adaptive
+    Gauss-Kronrod on the log-gap (module notes): relative error well below QUAD_RTOL."""
+    edges = _first_edges(math.log(lo), math.log(hi), r1, r2, psi1, psi2, p)
+    n, vals = edges.size - 1, np.empty(15)
+    first = np.empty((n, 3))
+    estimate = -np.inf
+    for k in range(n):
+        first[k, 0], first[k, 1], first[k, 2] = _panel(edges[k], edges[k + 1], r1, r2, psi1, psi2, p, vals)
+        estimate = log_add(estimate, first[k, 0] + math.log(first[k, 1]))
+    bound = estimate + math.log(QUAD_RTOL)
+    total = -np.inf
+    sa, sb = np.empty(_STACK), np.empty(_STACK)
+    for k in range(n):
+        a, b = edges[k], edges[k + 1]
+        m, kron, err = first[k, 0], first[k, 1], first[k, 2]
+        top = 0
+        while True:
+            if err == 0.0 or m + math.log(err) <= bound or b - a < _MIN_WIDTH or top + 2 > _STACK:
+                total = log_add(total, m + math.log(kron))
+            else:  # halve: the right half waits, the left half is next
+                sa[top], sb[top] = 0.5 * (a + b), b
+                top += 1
+                b = 0.5 * (a + b)
+                m, kron, err = _panel(a, b, r1, r2, psi1, psi2, p, vals)
+                continue
+            if top == 0:
+                break
+            top -= 1
+            a, b = sa[top], sb[top]
+            m, kron, err = _panel(a, b, r1, r2, psi1, psi2, p, vals)
+    return total
 
 
 @numba.njit(cache=True)
 def capture_probability(r1, r2, psi1, psi2, h_a, h_q, h_out, p):
     """Splitting probability of reaching gap h_a before h_out from h_q (h_a < h_q < h_out,
     m) for spheres of radii r1, r2 in the run's potential, in a plane (n = 2)."""
-    shift = max(_max_exponent(h_a, h_q, r1, r2, psi1, psi2, p), _max_exponent(h_q, h_out, r1, r2, psi1, psi2, p))
-    inner = _log_integral(h_a, h_q, r1 + r2, r1, r2, psi1, psi2, p, shift)
-    outer = _log_integral(h_q, h_out, r1 + r2, r1, r2, psi1, psi2, p, shift)
+    inner = log_zone_integral(h_a, h_q, r1, r2, psi1, psi2, p)
+    outer = log_zone_integral(h_q, h_out, r1, r2, psi1, psi2, p)
     if outer == -np.inf:
         return 0.0
-    return 1.0 / (1.0 + math.exp(inner - outer))
+    return 1.0 / (1.0 + math.exp(min(inner - outer, 745.0)))
 
 
 # ----------------------------------------------------------------------------------------

@@ -36,11 +36,16 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from claysed.engine.barrier import log_add, log_zone_integral
 from claysed.engine.hydro import lubrication_beta
 from claysed.engine.laws import net_pair_energy
 
 WELL_MIN_BARRIER = 1.0  # kT: a minimum behind less on either side is not a well (plain diffusion leaves it)
-_NODES = 800  # geometric quadrature nodes on each of [h_a, h_q] and [h_q, h_out]
+_COARSE = 96  # geometric nodes on [h_a, h_q] that look for a well (then refined: _extremum)
+_COARSE_OUT = 8  # and on [h_q, h_out] (the outer barrier's side)
+_SLACK = 0.05  # kT: coarse barriers this much below WELL_MIN_BARRIER are still refined
+_GOLDEN = 60  # golden-section steps: the bracket of two coarse cells shrinks by 0.618^60 ~ 3e-13
+_NODES = 800  # geometric nodes on each of [h_a, h_w] and [h_w, h_out] for the exit time
 NO_WELL = (-1.0, 0.0, 0.0, 0.0)
 FATE_ESCAPE, FATE_FALL = 0, 1
 
@@ -67,29 +72,60 @@ def new_traps(label: np.ndarray) -> Traps:
 
 
 @numba.njit(cache=True)
-def _energies(r1, r2, psi1, psi2, p):
-    """Gap nodes, geometric on [capture gap, inner gap] and on [inner gap, release gap]
-    (the inner gap is node ``_NODES``), and U/kT at them."""
-    h, u = np.empty(2 * _NODES + 1), np.empty(2 * _NODES + 1)
-    for k in range(2 * _NODES + 1):
-        lo, hi, m = (p.capture_gap, p.inner_gap, k) if k <= _NODES else (p.inner_gap, p.release_gap, k - _NODES)
-        h[k] = lo * (hi / lo) ** (m / _NODES) if m < _NODES else hi
+def _energies(r1, r2, psi1, psi2, p, lo, mid, hi, n_in, n_out):
+    """Gap nodes, geometric on [lo, mid] (n_in intervals) and on [mid, hi] (n_out; mid is
+    node n_in), and U/kT at them."""
+    h, u = np.empty(n_in + n_out + 1), np.empty(n_in + n_out + 1)
+    for k in range(n_in + n_out + 1):
+        a, b, m, n = (lo, mid, k, n_in) if k <= n_in else (mid, hi, k - n_in, n_out)
+        h[k] = a * (b / a) ** (m / n) if m < n else b
         u[k] = net_pair_energy(h[k], r1, r2, psi1, psi2, p) / p.kT
     return h, u
 
 
 @numba.njit(cache=True)
-def _well_node(h, u, q):
-    """Node of the deepest minimum below node q (the inner gap) with WELL_MIN_BARRIER on
+def _well_node(h, u, q, barrier):
+    """Node of the deepest minimum below node q (the inner gap) with ``barrier`` kT on
     both sides within the zone (-1: none)."""
     best = -1
     for k in range(1, q):
         if not (u[k] < u[k - 1] and u[k] <= u[k + 1]):
             continue
-        if u[:k].max() - u[k] >= WELL_MIN_BARRIER and u[k + 1:].max() - u[k] >= WELL_MIN_BARRIER:
+        if u[:k].max() - u[k] >= barrier and u[k + 1:].max() - u[k] >= barrier:
             if best < 0 or u[k] < u[best]:
                 best = k
     return best
+
+
+@numba.njit(cache=True)
+def _extremum(lo, hi, sign, r1, r2, psi1, psi2, p):
+    """(gap, U/kT) of the minimum of sign U on [lo, hi] (sign -1: the maximum) by golden
+    section on the log-gap; the bracket must hold a single extremum."""
+    a, b, g = math.log(lo), math.log(hi), 0.5 * (math.sqrt(5.0) - 1.0)
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc = sign * net_pair_energy(math.exp(c), r1, r2, psi1, psi2, p)
+    fd = sign * net_pair_energy(math.exp(d), r1, r2, psi1, psi2, p)
+    for _ in range(_GOLDEN):
+        if fc <= fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = sign * net_pair_energy(math.exp(c), r1, r2, psi1, psi2, p)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = sign * net_pair_energy(math.exp(d), r1, r2, psi1, psi2, p)
+    s = c if fc <= fd else d
+    return math.exp(s), sign * min(fc, fd) / p.kT
+
+
+@numba.njit(cache=True)
+def _top(h, u, lo, hi, r1, r2, psi1, psi2, p):
+    """Largest U/kT over the gaps of nodes lo..hi, refined between the neighbours of the
+    largest node unless it is an end of the range."""
+    k = lo + int(np.argmax(u[lo:hi + 1]))
+    if k == lo or k == hi:
+        return u[k]
+    return max(u[k], _extremum(h[k - 1], h[k + 1], -1.0, r1, r2, psi1, psi2, p)[1])
 
 
 @numba.njit(cache=True)
@@ -127,6 +163,22 @@ def _well_mass(h, u, rsum, w):
 
 
 @numba.njit(cache=True)
+def _find_well(r1, r2, psi1, psi2, p):
+    """(h_w, U(h_w)/kT) of the deepest minimum inside the inner gap behind
+    WELL_MIN_BARRIER on both sides within the zone, or (-1, 0): coarse nodes find the
+    candidate, golden section refines its bottom and the two barrier tops."""
+    h, u = _energies(r1, r2, psi1, psi2, p, p.capture_gap, p.inner_gap, p.release_gap, _COARSE, _COARSE_OUT)
+    k = _well_node(h, u, _COARSE, WELL_MIN_BARRIER - _SLACK)
+    if k < 0:
+        return -1.0, 0.0
+    h_w, u_w = _extremum(h[k - 1], h[k + 1], 1.0, r1, r2, psi1, psi2, p)
+    inner, outer = _top(h, u, 0, k - 1, r1, r2, psi1, psi2, p), _top(h, u, k + 1, h.size - 1, r1, r2, psi1, psi2, p)
+    if min(inner, outer) - u_w < WELL_MIN_BARRIER:
+        return -1.0, 0.0
+    return h_w, u_w
+
+
+@numba.njit(cache=True)
 def well_of(r1, r2, psi1, psi2, p):
     """(h_w, p_visit, tau * D, p_fall) of a pair of radii r1, r2 and potentials psi1, psi2
     (m, 1, m^2, 1); NO_WELL (h_w < 0) without a well inside the inner gap.  tau * D: the
@@ -141,24 +193,27 @@ def well_of(r1, r2, psi1, psi2, p):
     the well: each factor is computed in logs or as a ratio, so neither a barrier of
     hundreds of kT nor the cancellation of two near-equal integrals loses it.  P is
     counted from h_w (T does not depend on where P starts), so <P>_in < 0 < <P>_out and the
-    primary side's huge exp(-U/kT) at h_a never meets the well's."""
-    h, u = _energies(r1, r2, psi1, psi2, p)
-    q, end = _NODES, h.size - 1
-    w = _well_node(h, u, q)
-    if w < 0:
+    primary side's huge exp(-U/kT) at h_a never meets the well's.  F, R and the
+    probabilities by barrier.log_zone_integral (adaptive); the two means by the trapezoid
+    rule on _NODES geometric nodes each side of h_w."""
+    h_w, u_w = _find_well(r1, r2, psi1, psi2, p)
+    if h_w < 0.0:
         return NO_WELL
+    log_in = log_zone_integral(p.capture_gap, h_w, r1, r2, psi1, psi2, p)
+    log_q = log_zone_integral(p.inner_gap, p.release_gap, r1, r2, psi1, psi2, p)
+    log_out = log_add(log_zone_integral(h_w, p.inner_gap, r1, r2, psi1, psi2, p), log_q)
+    p_visit = math.exp(log_q - log_out)
+    p_fall = 1.0 / (1.0 + math.exp(min(log_in - log_out, 745.0)))
+    h, u = _energies(r1, r2, psi1, psi2, p, p.capture_gap, h_w, p.release_gap, _NODES, _NODES)
     f = u - np.log(r1 + r2 + h)  # log g; with lubrication D(h) = D / beta(h), so g carries beta
     if p.lubrication:
         for k in range(h.size):
             f[k] += math.log(lubrication_beta(h[k], r1, r2, p.cutoff))
-    log_in, log_out, log_q = _log_integral(h, f, 0, w), _log_integral(h, f, w, end), _log_integral(h, f, q, end)
-    p_visit = math.exp(log_q - log_out)
-    p_fall = 1.0 / (1.0 + math.exp(log_in - log_out))
-    big_p = _well_mass(h, u, r1 + r2, w)
-    spread = _mean(h, f, big_p, w, end) - _mean(h, f, big_p, 0, w)  # > 0: P < 0 inside, > 0 outside
+    big_p = _well_mass(h, u, r1 + r2, _NODES)
+    spread = _mean(h, f, big_p, _NODES, h.size - 1) - _mean(h, f, big_p, 0, _NODES)  # > 0: P < 0 inside, > 0 outside
     log_harmonic = -max(-log_in, -log_out) - math.log1p(math.exp(-abs(log_in - log_out)))  # log F R / (F + R)
-    log_tau_d = log_harmonic + math.log(max(spread, 1e-300)) - u[w]
-    return (h[w], p_visit, math.exp(min(log_tau_d, 690.0)), p_fall)
+    log_tau_d = log_harmonic + math.log(max(spread, 1e-300)) - u[_NODES]
+    return (h_w, p_visit, math.exp(min(log_tau_d, 690.0)), p_fall)
 
 
 @numba.njit(cache=True)
