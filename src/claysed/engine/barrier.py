@@ -106,13 +106,14 @@ def _first_edges(a, b, r1, r2, psi1, psi2, p):
     for k in range(_COARSE + 1):
         phi[k] = log_g(a + k * ds, r1, r2, psi1, psi2, p)
     keep = np.nonzero(phi >= phi.max() - _RELEVANT)[0]
-    lo, hi = a + max(keep[0] - 1, 0) * ds, a + min(keep[-1] + 1, _COARSE) * ds
-    edges = [a] if lo > a else [lo]
-    for k in range(1, _PANELS + 1):
+    first, last = max(keep[0] - 1, 0), min(keep[-1] + 1, _COARSE)  # coarse nodes bounding the range
+    lo, hi = a + first * ds, (a + last * ds) if last < _COARSE else b
+    edges = [a, lo] if first > 0 else [a]
+    for k in range(1, _PANELS):
         edges.append(lo + (hi - lo) * k / _PANELS)
-    if hi < b:
+    edges.append(hi)
+    if last < _COARSE:
         edges.append(b)
-    edges[-1] = b
     return np.array(edges)
 
 
