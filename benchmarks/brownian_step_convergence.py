@@ -17,7 +17,11 @@ seeds +- its standard error (sample s.d. / sqrt(seeds)), all at the final time:
 * ``traps/p``: trap bonds formed per particle (each later breaks or holds);
 * ``settled``: fraction of the particles whose cluster rests on the floor;
 * ``height``: mean height of the particles' centres above the floor (um);
-* ``close/p``: pairs of particles of different clusters within 200 nm (gap), per particle.
+* ``close/p``: pairs of particles of different clusters within 200 nm (gap), per particle;
+* ``near150``: fraction of the particles with another particle (of any cluster) within a
+  150 nm gap: a definition that does not move with the step (every release gap here is
+  <= 115 nm), unlike the engine's clusters, whose trap bonds hold the pairs that have not
+  yet left the zone [h_a, h_out], and h_out = 1.25 h_q grows with dt.
 
 Then a line per (ionic strength, dt > 1e-5 s) with each statistic's difference from
 dt = 1e-5 s in units of the combined standard error (sqrt(se1^2 + se2^2); the seeds are
@@ -34,7 +38,7 @@ import time
 import numpy as np
 
 STEPS = (1e-5, 2e-5, 5e-5, 1e-4)
-NAMES = ("clustered", "size", "captures/p", "traps/p", "settled", "height", "close/p")
+NAMES = ("clustered", "size", "captures/p", "traps/p", "settled", "height", "close/p", "near150")
 
 
 def _statistics(traj) -> dict[str, float]:
@@ -50,10 +54,13 @@ def _statistics(traj) -> dict[str, float]:
     dx -= width * np.round(dx / width)  # periodic sides
     gap = np.hypot(dx, y[:, None] - y[None, :]) - radius[:, None] - radius[None, :]
     close = (gap < 200e-9) & (label[:, None] != label[None, :])
+    np.fill_diagonal(gap, np.inf)
+    near = (gap < 150e-9).any(axis=1)
     return {"clustered": member.mean(), "size": counts[counts >= 2].mean() if (counts >= 2).any() else 0.0,
             "captures/p": (c["barrier_captures"] + c["trap_falls"]) / n, "traps/p": c["trap_bonds"] / n,
             "settled": (traj.deposited[-1] != 0).mean(),
-            "height": float(np.mean(y - radius)) * 1e6, "close/p": np.triu(close, 1).sum() / n}
+            "height": float(np.mean(y - radius)) * 1e6, "close/p": np.triu(close, 1).sum() / n,
+            "near150": near.mean()}
 
 
 def run(strength: float, dt: float, seed: int, duration: float) -> tuple[dict[str, float], float, float]:
