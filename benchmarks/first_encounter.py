@@ -2,13 +2,14 @@
 
     .venv/bin/python benchmarks/first_encounter.py               # 1 mM, dt = 1e-4 s, N = 10^5
     .venv/bin/python benchmarks/first_encounter.py --dt 1e-5 --steps 40
+    .venv/bin/python benchmarks/first_encounter.py --ionic-strength 0.01 --n 10000   # with wells
 
 A pair that reaches the inner gap for the first time costs the zone's quadratures
 (``traps.well_of`` with bonding on, then ``barrier.capture_probability`` when the zone
 holds no well); both are cached per particle pair (``w.traps.wells``, ``w.splitting``).
 
 * **per call**: CPU time of each kernel over 4,000 pairs drawn from the run's particles
-  (the paper's sizes, 1 mM / 50 mV, the inner gap the step implies), each kernel timed on
+  (the paper's sizes, 1 mM (``--ionic-strength``) / 50 mV, the inner gap the step implies), each kernel timed on
   its own after compiling, in a Numba loop (as the engine calls them).
 * **per step**: the N-particle run (the paper system, one thread) for ``--steps`` steps;
   the number of distinct pairs decided (cached entries at the end) per step, and their
@@ -27,10 +28,13 @@ import time
 import numpy as np
 
 
+STRENGTH = [0.001]  # M, set by --ionic-strength
+
+
 def _config(n: int, steps: int, dt: float):
     from claysed.engine import load_config
 
-    return load_config({"physics": {"brownian": True, "ionic_strength": 0.001},
+    return load_config({"physics": {"brownian": True, "ionic_strength": STRENGTH[0]},
                         "particles": {"num_particles": n},
                         "numerics": {"duration": steps * dt, "frame_interval": steps * dt, "brownian_time_step": dt}})
 
@@ -116,10 +120,12 @@ def main() -> None:
     parser.add_argument("--dt", type=float, default=1e-4, help="numerics.brownian_time_step [s]")
     parser.add_argument("--n", type=int, default=100_000, help="particles of the per-step run")
     parser.add_argument("--steps", type=int, default=20, help="steps of the per-step run")
+    parser.add_argument("--ionic-strength", type=float, default=0.001, help="physics.ionic_strength [M]")
     args = parser.parse_args()
+    STRENGTH[0] = args.ionic_strength
     load = os.getloadavg()[0]
     calls = per_call(args.dt)
-    print(f"1 mM / 50 mV, dt = {args.dt:g} s, inner gap {calls.pop('inner_gap') * 1e9:.1f} nm; load {load:.2f}")
+    print(f"{args.ionic_strength:g} M / 50 mV, dt = {args.dt:g} s, inner gap {calls.pop('inner_gap') * 1e9:.1f} nm; load {load:.2f}")
     for name, seconds in calls.items():
         print(f"  {name:<30} {seconds * 1e6:8.2f} us CPU per call")
     s = per_step(args.n, args.steps, args.dt)
