@@ -95,7 +95,8 @@ def main() -> None:
             mean, se = a.mean(axis=0), a.std(axis=0, ddof=1) / np.sqrt(len(rows))
             table[strength, dt] = mean, se
             cells = " ".join(f"{m:>8.4g} +-{s:<7.2g}" for m, s in zip(mean, se))
-            print(f"{strength:>6g} {dt:>7.0e} {h_q * 1e9:>6.1f} {cells}  {np.mean(cpus):>8.1f}  {load:>4.2f}", flush=True)
+            print(f"{strength:>6g} {dt:>7.0e} {h_q * 1e9:>6.1f} {cells}  {np.mean(cpus):>8.1f}  {load:>4.2f}",
+                  flush=True)
     print("difference from the smallest step in combined standard errors (0: both exactly equal)")
     for strength in args.strengths:
         ref, ref_se = table[strength, args.steps[0]]

@@ -125,7 +125,8 @@ def main() -> None:
     STRENGTH[0] = args.ionic_strength
     load = os.getloadavg()[0]
     calls = per_call(args.dt)
-    print(f"{args.ionic_strength:g} M / 50 mV, dt = {args.dt:g} s, inner gap {calls.pop('inner_gap') * 1e9:.1f} nm; load {load:.2f}")
+    h_q = calls.pop("inner_gap")
+    print(f"{args.ionic_strength:g} M / 50 mV, dt = {args.dt:g} s, inner gap {h_q * 1e9:.1f} nm; load {load:.2f}")
     for name, seconds in calls.items():
         print(f"  {name:<30} {seconds * 1e6:8.2f} us CPU per call")
     s = per_step(args.n, args.steps, args.dt)

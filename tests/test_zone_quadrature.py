@@ -3,13 +3,15 @@ traps.well_of) against a high-resolution reference over the study's chemistry.
 
 Reference, computed here with NumPy and the public ``claysed.forces`` energy (not the
 engine's kernels): the integrals of g = exp(U/kT)/(r1 + r2 + h) by the trapezoid rule in
-s = log(gap) on 2^16 and 2^17 equal intervals per segment,, Richardson-extrapolated
-over the range where the integrand is within e^-60 of its largest value (error O(ds^4)); wells from the same fine nodes (the
-deepest minimum below the inner gap behind >= 1 kT on both sides, its bottom refined by a
-parabola through three nodes); the mean exit time as tests/test_traps.py's _Radial, by the
-trapezoid rule on 3 x 2^14 nodes.  The grid: 1 mM to 1 M, 50 to 250 mV, 0.05 to 1 um
-pairs, inner gaps of 20 and 92 nm: probabilities from ~0.96 down to far below 1e-100 (and
-below the smallest double, where the logs are compared).
+s = log(gap) on 2^16 and 2^17 equal intervals per segment, Richardson-extrapolated (error
+O(ds^4)), over the range where the integrand is within e^-60 of its largest value; wells
+on 2^15 nodes (the deepest minimum below the inner gap behind >= 1 kT on both sides, its
+bottom refined by a parabola through three nodes); the mean exit time as
+tests/test_traps.py's _Radial, by the trapezoid rule on 3 x 2^14 nodes.  The grid: 1 mM
+to 1 M, 50 to 250 mV, 0.05 to 1 um pairs, inner gaps of 20 and 92 nm: probabilities from
+~0.96 down to far below 1e-100 (and below the smallest double, where the logs are
+compared).  Lubrication (the Honig factor in g) is not in this grid: tests/test_lubrication.py
+checks it against scipy.
 """
 
 from __future__ import annotations
