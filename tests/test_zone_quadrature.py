@@ -10,8 +10,8 @@ bottom refined by a parabola through three nodes); the mean exit time as
 tests/test_traps.py's _Radial, by the trapezoid rule on 3 x 2^14 nodes.  The grid: 1 mM
 to 1 M, 50 to 250 mV, 0.05 to 1 um pairs, inner gaps of 20 and 92 nm: probabilities from
 ~0.96 down to far below 1e-100 (and below the smallest double, where the logs are
-compared).  Lubrication (the Honig factor in g) is not in this grid: tests/test_lubrication.py
-checks it against scipy.
+compared).  With lubrication (the Honig factor in g), eight cases at 0.1-1 M against
+the same trapezoid rule on 2^16 and 2^15 intervals of the whole range.
 """
 
 from __future__ import annotations
@@ -142,3 +142,34 @@ def test_well_of_matches_the_high_resolution_quadrature():
             times += 1
     print(f"{wells} wells, {times} exit times compared")
     assert wells >= 20 and times >= 20  # secondary wells of 10 mM to 1 M
+
+
+def test_lubricated_zone_integral_matches_the_high_resolution_quadrature():
+    # physics.lubrication: honig puts the Honig factor beta(h) in g (D(h) = D / beta(h)); the
+    # reference takes beta from the engine's hydro.lubrication_beta node by node (that
+    # factor is checked against Honig et al. in tests/test_lubrication.py; here only the
+    # quadrature is).  0.1 M and 1 M, 50 and 100 mV, a 0.05/1 um and a 0.3/0.3 um pair,
+    # both segments: the reference's Richardson step moved it by <= 1.2e-7 from 2^14 nodes.
+    from claysed.engine.hydro import lubrication_beta
+
+    beta = np.vectorize(lubrication_beta, excluded={1, 2, 3})
+    worst = 0.0
+    for strength in (0.1, 1.0):
+        for psi in (0.05, 0.1):
+            cfg = load_config({"physics": {"brownian": True, "ionic_strength": strength, "surface_potential": psi,
+                                           "lubrication": "honig"}})
+            p = engine_state.make_params(cfg, 1e-4, 1e-4, inner_gap=40e-9)
+            assert p.lubrication
+            for r1, r2 in ((0.025e-6, 0.5e-6), (0.15e-6, 0.15e-6)):
+                for lo, hi in ((p.capture_gap, p.inner_gap), (p.inner_gap, p.release_gap)):
+                    s = np.linspace(np.log(lo), np.log(hi), 2**16 + 1)
+                    phi = _phi(s, r1, r2, psi, p) + np.log(beta(np.exp(s), r1, r2, p.cutoff))
+                    top = phi.max()
+                    f = np.exp(phi - top)
+                    ref = top + np.log((f.sum() - 0.5 * (f[0] + f[-1])) * (s[1] - s[0]))
+                    half = top + np.log((f[::2].sum() - 0.5 * (f[0] + f[-1])) * (s[2] - s[0]))
+                    ref += np.log1p((1.0 - np.exp(half - ref)) / 3.0)  # Richardson
+                    got = barrier.log_zone_integral(lo, hi, r1, r2, psi, psi, p)
+                    worst = max(worst, abs(got - ref))
+    print(f"largest |log integral - reference| with lubrication: {worst:.2e}")
+    assert worst < 1e-7
