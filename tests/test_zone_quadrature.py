@@ -149,7 +149,7 @@ def test_lubricated_zone_integral_matches_the_high_resolution_quadrature():
     # reference takes beta from the engine's hydro.lubrication_beta node by node (that
     # factor is checked against Honig et al. in tests/test_lubrication.py; here only the
     # quadrature is).  0.1 M and 1 M, 50 and 100 mV, a 0.05/1 um and a 0.3/0.3 um pair,
-    # both segments: the reference's Richardson step moved it by <= 1.2e-7 from 2^14 nodes.
+    # both segments (on 2^14 intervals the reference itself was off by 1.2e-7).
     from claysed.engine.hydro import lubrication_beta
 
     beta = np.vectorize(lubrication_beta, excluded={1, 2, 3})
