@@ -34,22 +34,24 @@ from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, 
 from claysed.engine.state import (C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS,
                                   C_TRAP_BONDS, C_TRAP_ESCAPES, C_TRAP_FALLS)
 from claysed.engine.traps import FATE_ESCAPE, FATE_FALL, NO_WELL, add_trap, merge_cores, split, well_of
-from claysed.engine.walls import enforce_walls, external_forces
+from claysed.engine.walls import enforce_walls, external_forces, singleton_walls
 
 
 @numba.njit(cache=True)
-def _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members):
-    """Per mobile cluster root c: translation (q.cfx, q.cfy, m) and rotation q.ctq (rad)
-    of one Euler-Maruyama step from the net force and torque in r.  Clusters 2k and 2k + 1
-    share the Philox block k of the motion stream (rng.normal_pair), so it is drawn once
-    for both, with the same bits as two normal_pair calls.  ``amplitude`` holds each
-    sphere's sqrt(2 kT dt / zeta) for dt = dt_brownian (:func:`noise_amplitudes`), used
-    for the clusters of one sphere (members[c] == 1, or all of them while ``singletons``)
-    when the step is dt_brownian.  A cluster of one sphere draws no rotation: its own turn
-    moves nothing (:func:`brownian_move`)."""
+def _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, members):
+    """Per mobile cluster root c = 2k, 2k + 1 for the blocks k_lo <= k < k_hi: translation
+    (q.cfx, q.cfy, m) and rotation q.ctq (rad) of one Euler-Maruyama step from the net
+    force and torque in r.  Clusters 2k and 2k + 1 share the Philox block k of the motion
+    stream (rng.normal_pair), so it is drawn once for both, with the same bits as two
+    normal_pair calls.  ``amplitude`` holds each sphere's sqrt(2 kT dt / zeta) for
+    dt = dt_brownian (:func:`noise_amplitudes`), used for the clusters of one sphere
+    (members[c] == 1, or all of them while ``singletons``) when the step is dt_brownian.
+    A cluster of one sphere draws no rotation: its own turn moves nothing
+    (:func:`brownian_move`).  Each block writes only its own two clusters, so any split of
+    the blocks gives the same bits."""
     full = dt == p.dt_brownian
     n = b.x.size
-    for k in range((n + 1) // 2):
+    for k in range(k_lo, k_hi):
         c0 = 2 * k
         need0 = b.label[c0] == c0 and b.mobile[c0]
         need1 = c0 + 1 < n and b.label[c0 + 1] == c0 + 1 and b.mobile[c0 + 1]
@@ -102,16 +104,10 @@ def count_members(label, members):
 
 
 @numba.njit(cache=True)
-def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members):
-    """Move every mobile cluster rigidly by its kick (with lubrication, corrected pair by
-    pair: :func:`claysed.engine.hydro.lubricate_kicks`), then reflect the clusters that
-    crossed a wall.  A cluster of one sphere (``members``: count per label; unused while
-    ``singletons``) only translates: its own turn moves nothing."""
-    r, q = w.rig, w.rig_p
-    _cluster_kicks(b, p, r, q, dt, step, singletons, amplitude, members)
-    if p.lubrication:
-        lubricate_kicks(b, p, w, nl, dt, singletons)
-    for i in range(b.x.size):
+def _move_rows(lo, hi, b, r, q, singletons, members):
+    """Particles lo..hi-1: move each member of a mobile cluster rigidly by its cluster's
+    kick in q (turn about the drag centre in r, then translate)."""
+    for i in range(lo, hi):
         c = b.label[i]
         if not b.mobile[c]:
             continue
@@ -123,6 +119,56 @@ def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members):
         rx, ry = b.x[i] - r.cx[c], b.y[i] - r.cy[c]
         b.x[i] = r.cx[c] + q.cfx[c] + ct * rx - st * ry
         b.y[i] = r.cy[c] + q.cfy[c] + st * rx + ct * ry
+
+
+@numba.njit(cache=True, parallel=True)
+def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, members):
+    """:func:`brownian_move` in parallel chunks of ``bounds``, with the same bits.  While
+    every cluster is one sphere (and without lubrication, which corrects the kicks pair by
+    pair in between) each chunk draws its blocks' kicks, moves their particles and
+    reflects them at the walls in one pass; otherwise the kicks, then the moves run in
+    parallel, and the lubrication and the walls of rigid clusters (a maximum over each
+    cluster's members) serially between them."""
+    n, chunks = b.x.size, bounds.size - 1
+    side, top, floor = not p.periodic, p.top_wall, not (p.bonding or p.periodic_y)
+    fused = singletons and not p.lubrication
+    for c in numba.prange(chunks):
+        # blocks k (clusters 2k, 2k + 1) of this chunk: the chunks' blocks split
+        # 0..(n + 1) // 2, and the particles they cover, 2 k_lo..2 k_hi, split 0..n
+        k_lo, k_hi = (bounds[c] + 1) // 2, (bounds[c + 1] + 1) // 2
+        _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, members)
+        if fused:
+            _move_rows(2 * k_lo, min(2 * k_hi, n), b, r, q, True, members)
+            singleton_walls(2 * k_lo, min(2 * k_hi, n), b, b.x, b.y, p, side, floor, top, 2.0)
+    if fused:
+        return
+    if p.lubrication:
+        lubricate_kicks(b, p, w, nl, dt, singletons)
+    for c in numba.prange(chunks):
+        _move_rows(bounds[c], bounds[c + 1], b, r, q, singletons, members)
+        if singletons:
+            singleton_walls(bounds[c], bounds[c + 1], b, b.x, b.y, p, side, floor, top, 2.0)
+    if not singletons:
+        enforce_walls(b, b.x, b.y, p, w.push, False, 2.0)
+
+
+@numba.njit(cache=True)
+def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds):
+    """Move every mobile cluster rigidly by its kick (with lubrication, corrected pair by
+    pair: :func:`claysed.engine.hydro.lubricate_kicks`), then reflect the clusters that
+    crossed a wall.  A cluster of one sphere (``members``: count per label; unused while
+    ``singletons``) only translates: its own turn moves nothing.  ``bounds``: the row
+    chunks of :func:`claysed.engine.run.force_chunks`, run in parallel when there is more
+    than one (bit-identical: each cluster's kick and each particle's move is written by
+    one chunk, from the same inputs)."""
+    if bounds.size > 2:
+        _move_chunked(bounds, b, p, w.rig, w.rig_p, w, nl, dt, step, singletons, amplitude, members)
+        return
+    r, q = w.rig, w.rig_p
+    _cluster_kicks(0, (b.x.size + 1) // 2, b, p, r, q, dt, step, singletons, amplitude, members)
+    if p.lubrication:
+        lubricate_kicks(b, p, w, nl, dt, singletons)
+    _move_rows(0, b.x.size, b, r, q, singletons, members)
     enforce_walls(b, b.x, b.y, p, w.push, singletons, 2.0)
 
 
@@ -239,15 +285,12 @@ def release_traps(b, p, w, t, counters, fault):
 
 
 @numba.njit(cache=True)
-def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y, gap0, moved):
-    """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
-    ends below ``reach``: the only pairs that may have reached the inner gap (one pass
-    over plain arrays; the decisions then look at these few).  ``gap0`` holds each pair's
-    gap at the step's start and ``moved`` bounds how much a gap can have shrunk since (twice
-    the largest displacement): a pair with gap0 >= reach + moved is skipped unread."""
-    out = np.empty(idx.size, np.int64)
-    count = 0
-    for i in range(x.size):
+def _candidate_rows(lo, hi, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y,
+                    gap0, moved):
+    """The candidates of rows lo..hi-1 (:func:`_candidates`), written in list order from
+    out[start[lo]] on (the rows' own pair slots, so chunks never overlap); returns their count."""
+    count = start[lo]
+    for i in range(lo, hi):
         for t in range(start[i], start[i + 1]):
             if gap0[t] >= reach + moved:
                 continue
@@ -262,6 +305,45 @@ def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic,
             if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
                 out[count] = t
                 count += 1
+    return count - start[lo]
+
+
+@numba.njit(cache=True, parallel=True)
+def _candidates_chunked(bounds, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h,
+                        periodic_y, gap0, moved):
+    """:func:`_candidate_rows` over the row chunks of ``bounds`` in parallel, then the
+    chunks' candidates moved together in chunk order: the list order, as serially."""
+    chunks = bounds.size - 1
+    counts = np.zeros(chunks, np.int64)
+    for c in numba.prange(chunks):
+        counts[c] = _candidate_rows(bounds[c], bounds[c + 1], out, x, y, radius, label, mobile, start, idx, reach,
+                                    box_w, periodic, box_h, periodic_y, gap0, moved)
+    total = counts[0]
+    for c in range(1, chunks):
+        first = start[bounds[c]]
+        for k in range(counts[c]):  # forward: the target never lies past the source
+            out[total + k] = out[first + k]
+        total += counts[c]
+    return total
+
+
+@numba.njit(cache=True)
+def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y, gap0, moved,
+                bounds):
+    """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
+    ends below ``reach``: the only pairs that may have reached the inner gap (one pass
+    over plain arrays; the decisions then look at these few).  ``gap0`` holds each pair's
+    gap at the step's start and ``moved`` bounds how much a gap can have shrunk since (twice
+    the largest displacement): a pair with gap0 >= reach + moved is skipped unread.  Rows
+    run in the parallel chunks of ``bounds`` when there is more than one; the candidates
+    come in list order either way."""
+    out = np.empty(idx.size, np.int64)
+    if bounds.size > 2:
+        count = _candidates_chunked(bounds, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic,
+                                    box_h, periodic_y, gap0, moved)
+    else:
+        count = _candidate_rows(0, x.size, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic,
+                                box_h, periodic_y, gap0, moved)
     return out[:count]
 
 
@@ -286,20 +368,20 @@ def _decide(b, p, w, i, j, t, dt, step, counters, fault, lone):
 
 
 @numba.njit(cache=True)
-def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, members):
+def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, members, bounds):
     """Every listed pair of two clusters (not both deposited) that reached the inner gap
     in the step (:func:`_entered`) is decided by :func:`_decide`, in list order.  nl.gap
     must hold the gaps at the step's start w.xp, w.yp (the step's force pass), and
     ``members`` the clusters' sizes (unless ``singletons``): until the step's first bond,
-    a pair of two single spheres is moved without scanning the others.
-    Returns (status, any bond made)."""
+    a pair of two single spheres is moved without scanning the others.  ``bounds``: the
+    row chunks of the candidate pass (:func:`_candidates`).  Returns (status, any bond made)."""
     bonded = False
     reach = p.inner_gap + p.release_gap
     moved = 2.0 * math.sqrt(max_displacement_sq(b.x, b.y, w.xp, w.yp)) * (1.0 + 1e-9)
     if reach + moved >= p.cutoff:  # gap0 is inf beyond the cutoff: no bound there
         moved = np.inf
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, reach, p.box_w, p.periodic,
-                       p.box_h, p.periodic_y, nl.gap, moved)
+                       p.box_h, p.periodic_y, nl.gap, moved, bounds)
     for k in near:
         i, j = pair_of(nl.start, nl.idx, k)
         if b.label[i] == b.label[j]:  # merged by an earlier decision of this step
@@ -364,11 +446,11 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         w.yp[:] = b.y
         if not singletons:
             count_members(b.label, members)
-        brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members)
+        brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds)
         t = t + dt if dt < t_end - t else t_end
         steps += 1
         counters[C_STEPS] += 1
-        status, captured = barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, members)
+        status, captured = barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, members, bounds)
         if status == OK and w.traps.count[0] > 0:
             status, broken = release_traps(b, p, w, t, counters, fault)
             captured = captured or broken

@@ -21,9 +21,10 @@ def external_forces(b, fx, fy):
 
 
 @numba.njit(cache=True)
-def _singleton_walls(b, x, y, p, side, floor, top, factor):
+def singleton_walls(lo, hi, b, x, y, p, side, floor, top, factor):
+    """:func:`enforce_walls` for particles lo..hi-1 while every cluster is one sphere."""
     radius, box_w, box_h = b.radius, p.box_w, p.box_h
-    for i in range(x.size):
+    for i in range(lo, hi):
         if b.mobile[i]:
             if side:
                 x[i] += factor * (max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0))
@@ -43,7 +44,7 @@ def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
     if not (side or top or floor):
         return
     if singletons:
-        _singleton_walls(b, x, y, p, side, floor, top, factor)
+        singleton_walls(0, x.size, b, x, y, p, side, floor, top, factor)
         return
     n, label, radius = x.size, b.label, b.radius
     for i in range(4 * n):
