@@ -26,11 +26,17 @@ def test_one_pass_build_equals_the_two_pass_build(periodic):
     reach = 1.6e-6
     start, idx = neighbours.build_neighbours(x, y, radius, label, box, periodic, reach)
     assert idx.size > 0
-    # the buffer exactly full, larger, and too small (the two-pass fallback)
-    for capacity in (idx.size, 2 * idx.size + 7, idx.size // 3, 1):
+    # two passes, the buffer exactly full, larger, and too small (the two-pass fallback)
+    for capacity in (0, idx.size, 2 * idx.size + 7, idx.size // 3, 1):
         s1, i1 = neighbours.build_neighbours(x, y, radius, label, box, periodic, reach, 1.0, False, capacity)
         np.testing.assert_array_equal(s1, start)
         np.testing.assert_array_equal(i1, idx)
+        # in parallel row chunks (odd and uneven bounds too), appended or counted and filled
+        for bounds in ([0, 200, 400], [0, 1, 133, 399, 400], [0, 57, 58, 301, 400]):
+            s2, i2 = neighbours.build_neighbours(x, y, radius, label, box, periodic, reach, 1.0, False, capacity,
+                                                 np.array(bounds))
+            np.testing.assert_array_equal(s2, start)
+            np.testing.assert_array_equal(i2, idx)
     # and the list is what a brute-force search over all pairs gives
     dx = x[None, :] - x[:, None]
     if periodic:

@@ -427,7 +427,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
         if largest_closing(b.x, b.y, nl.x_ref, nl.y_ref) >= p.skin:
-            nl = neighbour_list(b, p, w.traps.core, nl.idx.size + nl.idx.size // 4 + 64)  # one pass if it fits
+            nl = neighbour_list(b, p, w.traps.core, nl.idx.size + nl.idx.size // 4 + 64, bounds)  # one pass
             counters[C_REBUILDS] += 1
         cluster_geometry(b, b.x, b.y, r, singletons)
         if deposit(b, p, counters):

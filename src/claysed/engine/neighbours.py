@@ -93,19 +93,18 @@ def _offsets(ncells, periodic):
 
 
 @numba.njit(cache=True)
-def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, mode,
-                box_h, periodic_y):
-    """Visit the pairs (i, j > i) of different clusters in neighbouring cells within
-    ``reach`` of surface gap (minimum image along each periodic axis): count them per row
-    into start[i + 1] (``mode`` _COUNT), write j at idx[start[i]...] (_FILL), or append
-    them row after row into idx, setting start (_APPEND).  Returns False if _APPEND ran out
-    of room in idx."""
+def _scan_pairs(lo, hi, end, limit, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items,
+                start, idx, mode, box_h, periodic_y):
+    """Visit the pairs (i, j > i), i in lo..hi-1, of different clusters in neighbouring
+    cells within ``reach`` of surface gap (minimum image along each periodic axis): count
+    them per row into start[i + 1] (``mode`` _COUNT), write j at idx[start[i]...] (_FILL),
+    or append them row after row into idx[end:limit], setting start[i] (_APPEND).  Returns
+    the end of what _APPEND wrote, or -1 if it ran out of room (0 in the other modes)."""
     offsets, offsets_y = _offsets(ncx, periodic), _offsets(ncy, periodic_y)
-    pos = start[:-1].copy()
-    end = 0
-    for i in range(x.size):
+    for i in range(lo, hi):
         if mode == _APPEND:
             start[i] = end
+        pos = start[i]
         cx, cy = cell_of[i] % ncx, cell_of[i] // ncx
         for oy in offsets_y:
             ky = cy + oy
@@ -131,29 +130,28 @@ def _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, 
                         continue
                     if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
                         if mode == _APPEND:
-                            if end == idx.size:
-                                return False
+                            if end == limit:
+                                return -1
                             idx[end] = j
                             end += 1
                         elif mode == _FILL:
-                            idx[pos[i]] = j
-                            pos[i] += 1
+                            idx[pos] = j
+                            pos += 1
                         else:
                             start[i + 1] += 1
-    if mode == _APPEND:
-        start[x.size] = end
-    return True
+    return end if mode == _APPEND else 0
 
 
 @numba.njit(cache=True)
-def _sort_rows(start, idx):
-    """Insertion-sort each row (rows are short): force sums never depend on the build."""
-    for i in range(start.size - 1):
-        lo, hi = start[i], start[i + 1]
-        for a in range(lo + 1, hi):
+def _sort_rows(lo, hi, start, idx, last_end):
+    """Insertion-sort rows lo..hi-1 (rows are short; row hi - 1 ends at ``last_end``):
+    force sums never depend on the build."""
+    for i in range(lo, hi):
+        row_lo, row_hi = start[i], start[i + 1] if i + 1 < hi else last_end
+        for a in range(row_lo + 1, row_hi):
             v = idx[a]
             b = a - 1
-            while b >= lo and idx[b] > v:
+            while b >= row_lo and idx[b] > v:
                 idx[b + 1] = idx[b]
                 b -= 1
             idx[b + 1] = v
@@ -162,32 +160,93 @@ def _sort_rows(start, idx):
 _COUNT, _FILL, _APPEND = 0, 1, 2
 
 
+@numba.njit(cache=True, parallel=True)
+def _build_chunked(bounds, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start,
+                   capacity, box_h, periodic_y):
+    """:func:`build_neighbours`'s scan and sort in the parallel row chunks of ``bounds``,
+    the same list: each chunk appends its rows into its share of a buffer of
+    ``capacity`` and sorts them there, then the shares are joined in chunk order; if one
+    does not fit, each chunk counts its rows, then fills them."""
+    n, chunks = x.size, bounds.size - 1
+    off = np.empty(chunks + 1, np.int64)
+    for c in range(chunks + 1):  # each chunk's share of the buffer, by its rows, plus room
+        off[c] = capacity * bounds[c] // max(n, 1) + 64 * c
+    buffer = np.empty(off[chunks], np.int64)
+    ends = np.full(chunks, -1, np.int64)
+    if capacity > 0:
+        for c in numba.prange(chunks):
+            ends[c] = _scan_pairs(bounds[c], bounds[c + 1], off[c], off[c + 1], x, y, radius, label, box_w,
+                                  periodic, reach, ncx, ncy, cell_of, count, items, start, buffer, _APPEND, box_h,
+                                  periodic_y)
+            if ends[c] >= 0:
+                _sort_rows(bounds[c], bounds[c + 1], start, buffer, ends[c])
+    fits = True
+    final = np.empty(chunks + 1, np.int64)
+    final[0] = 0
+    for c in range(chunks):
+        fits = fits and ends[c] >= 0
+        final[c + 1] = final[c] + ends[c] - off[c]
+    if fits:
+        idx = np.empty(final[chunks], np.int64)
+        for c in numba.prange(chunks):
+            shift = final[c] - off[c]
+            for i in range(bounds[c], bounds[c + 1]):
+                start[i] += shift
+            for t in range(off[c], ends[c]):
+                idx[t + shift] = buffer[t]
+        start[n] = final[chunks]
+        return start, idx
+    for i in range(n + 1):
+        start[i] = 0
+    for c in numba.prange(chunks):
+        _scan_pairs(bounds[c], bounds[c + 1], 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of,
+                    count, items, start, buffer, _COUNT, box_h, periodic_y)
+    for i in range(n):
+        start[i + 1] += start[i]
+    idx = np.empty(start[n], np.int64)
+    for c in numba.prange(chunks):
+        _scan_pairs(bounds[c], bounds[c + 1], 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of,
+                    count, items, start, idx, _FILL, box_h, periodic_y)
+        _sort_rows(bounds[c], bounds[c + 1], start, idx, start[bounds[c + 1]])
+    return start, idx
+
+
 @numba.njit(cache=True)
-def build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h=1.0, periodic_y=False, capacity=0):
+def build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h=1.0, periodic_y=False, capacity=0,
+                     bounds=None):
     """Half Verlet list (j > i, sorted) of pairs from different clusters whose surface gap
     is below ``reach``; returns CSR arrays (start[n+1], idx).  ``box_h`` is the period in y
     when ``periodic_y``.  With ``capacity`` (a guess of the number of pairs, e.g. from the
     last list) one pass appends the rows into a buffer that large; if they do not fit, or
-    without it, one pass counts the rows and a second fills them.  The list is the same."""
+    without it, one pass counts the rows and a second fills them.  ``bounds`` (row chunks,
+    :func:`claysed.engine.run.force_chunks`): the scan and sort run in parallel chunks when
+    there is more than one.  The list is the same in every case."""
+    n = x.size
     ncx, ncy, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y)
-    start = np.zeros(x.size + 1, np.int64)
+    start = np.zeros(n + 1, np.int64)
+    if bounds is not None:
+        if bounds.size > 2:
+            return _build_chunked(bounds, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count,
+                                  items, start, capacity, box_h, periodic_y)
     if capacity > 0:
         idx = np.empty(capacity, np.int64)
-        if _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx,
-                       _APPEND, box_h, periodic_y):
-            idx = idx[:start[x.size]]
-            _sort_rows(start, idx)
+        end = _scan_pairs(0, n, 0, capacity, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count,
+                          items, start, idx, _APPEND, box_h, periodic_y)
+        if end >= 0:
+            start[n] = end
+            idx = idx[:end]
+            _sort_rows(0, n, start, idx, end)
             return start, idx
         start[:] = 0
     idx = np.empty(0, np.int64)
-    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, _COUNT,
-                box_h, periodic_y)
-    for i in range(x.size):
+    _scan_pairs(0, n, 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx,
+                _COUNT, box_h, periodic_y)
+    for i in range(n):
         start[i + 1] += start[i]
-    idx = np.empty(start[x.size], np.int64)
-    _scan_pairs(x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx, _FILL,
-                box_h, periodic_y)
-    _sort_rows(start, idx)
+    idx = np.empty(start[n], np.int64)
+    _scan_pairs(0, n, 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx,
+                _FILL, box_h, periodic_y)
+    _sort_rows(0, n, start, idx, start[n])
     return start, idx
 
 
@@ -212,15 +271,15 @@ def transpose_neighbours(start, idx):
 
 
 @numba.njit(cache=True)
-def neighbour_list(b, p, group, capacity):
+def neighbour_list(b, p, group, capacity, bounds=None):
     """A fresh :class:`Neighbours` of bodies ``b`` within cutoff + skin, of the pairs in
     different ``group``s: the cluster labels ``b.label``, or in Brownian mode the permanent
     cores (``Traps.core``, each inside one cluster).  Pairs of one cluster but different
     cores are listed and skipped by every pass that reads the list (they test
     ``b.label``), so forming or breaking a trap bond, or a capture, needs no rebuild.
-    ``capacity``: see :func:`build_neighbours` (0: two passes)."""
+    ``capacity``, ``bounds``: see :func:`build_neighbours` (0: two passes)."""
     start, idx = build_neighbours(b.x, b.y, b.radius, group, p.box_w, p.periodic, p.cutoff + p.skin, p.box_h,
-                                  p.periodic_y, capacity)
+                                  p.periodic_y, capacity, bounds)
     tstart, tpair = transpose_neighbours(start, idx)
     m = idx.size
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
