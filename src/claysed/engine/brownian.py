@@ -377,7 +377,7 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, mem
     row chunks of the candidate pass (:func:`_candidates`).  Returns (status, any bond made)."""
     bonded = False
     reach = p.inner_gap + p.release_gap
-    moved = 2.0 * math.sqrt(max_displacement_sq(b.x, b.y, w.xp, w.yp)) * (1.0 + 1e-9)
+    moved = 2.0 * math.sqrt(max_displacement_sq(b.x, b.y, w.xp, w.yp, bounds)) * (1.0 + 1e-9)
     if reach + moved >= p.cutoff:  # gap0 is inf beyond the cutoff: no bound there
         moved = np.inf
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, reach, p.box_w, p.periodic,
@@ -426,20 +426,20 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     while True:
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
-        if largest_closing(b.x, b.y, nl.x_ref, nl.y_ref) >= p.skin:
+        if largest_closing(b.x, b.y, nl.x_ref, nl.y_ref, bounds) >= p.skin:
             nl = neighbour_list(b, p, w.traps.core, nl.idx.size + nl.idx.size // 4 + 64, bounds)  # one pass
             counters[C_REBUILDS] += 1
-        cluster_geometry(b, b.x, b.y, r, singletons)
+        cluster_geometry(b, b.x, b.y, r, singletons, bounds)
         if deposit(b, p, counters):
             continue
         if t >= t_end:
             return OK, t
         external_forces(b, r.fx, r.fy)
         pair_forces(b, b.x, b.y, r.mobility, nl, p, r.fx, r.fy, nl.capture, bounds, True)
-        status = check_finite(r.fx, r.fy, t, fault)
+        status = check_finite(r.fx, r.fy, t, fault, bounds)
         if status != OK:
             return status, t
-        cluster_rates(b, b.x, b.y, r, singletons)
+        cluster_rates(b, b.x, b.y, r, singletons, bounds)
         dt = step_size(b, p, r, t, t_end)
         step = counters[C_STEPS]
         w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions

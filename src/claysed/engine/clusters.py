@@ -33,8 +33,8 @@ def all_single(label):
 
 
 @numba.njit(cache=True)
-def _singleton_geometry(b, r):
-    for i in range(b.x.size):
+def _singleton_geometry(lo, hi, b, r):
+    for i in range(lo, hi):
         r.czeta[i] = b.zeta[i]
         r.cx[i] = b.x[i]
         r.cy[i] = b.y[i]
@@ -42,13 +42,25 @@ def _singleton_geometry(b, r):
         r.mobility[i] = 1.0 / b.zeta[i] if b.mobile[i] else 0.0
 
 
+@numba.njit(cache=True, parallel=True)
+def _singleton_geometry_chunked(bounds, b, r):
+    for c in numba.prange(bounds.size - 1):
+        _singleton_geometry(bounds[c], bounds[c + 1], b, r)
+
+
 @numba.njit(cache=True)
-def cluster_geometry(b, x, y, r, singletons):
+def cluster_geometry(b, x, y, r, singletons, bounds=None):
     """Per cluster (at its label): drag sum, drag centre and rotational drag of the
     members at positions (x, y); per particle: the mobility bound 1/zeta_c + rho^2/xi_c
-    of its contact points (0 if the cluster is deposited)."""
+    of its contact points (0 if the cluster is deposited).  ``bounds``: while
+    ``singletons``, row chunks run in parallel when there is more than one (each
+    particle's own values: the same bits); the sums over rigid clusters stay serial."""
     if singletons:
-        _singleton_geometry(b, r)
+        if bounds is not None:
+            if bounds.size > 2:
+                _singleton_geometry_chunked(bounds, b, r)
+                return
+        _singleton_geometry(0, b.x.size, b, r)
         return
     n, label, zeta = x.size, b.label, b.zeta
     czeta, cx, cy, cxi = r.czeta, r.cx, r.cy, r.cxi
@@ -89,16 +101,32 @@ def cluster_velocities(b, x, y, r, singletons):
 
 
 @numba.njit(cache=True)
-def cluster_rates(b, x, y, r, singletons):
+def _singleton_rates(lo, hi, r):
+    for i in range(lo, hi):  # no lever arms: no torque
+        r.cfx[i] = r.fx[i]
+        r.cfy[i] = r.fy[i]
+        r.ctq[i] = 0.0
+
+
+@numba.njit(cache=True, parallel=True)
+def _singleton_rates_chunked(bounds, r):
+    for c in numba.prange(bounds.size - 1):
+        _singleton_rates(bounds[c], bounds[c + 1], r)
+
+
+@numba.njit(cache=True)
+def cluster_rates(b, x, y, r, singletons, bounds=None):
     """Net force F_c and torque T_c of each cluster from the per-particle forces r.fx, r.fy
-    (r.cfx, r.cfy, r.ctq); what the Brownian step needs, without the member velocities."""
+    (r.cfx, r.cfy, r.ctq); what the Brownian step needs, without the member velocities.
+    ``bounds``: as :func:`cluster_geometry` (parallel while ``singletons``)."""
     n, label = x.size, b.label
     fx, fy, cfx, cfy, ctq, cx, cy = r.fx, r.fy, r.cfx, r.cfy, r.ctq, r.cx, r.cy
-    if singletons:  # no lever arms: no torque
-        for i in range(n):
-            cfx[i] = fx[i]
-            cfy[i] = fy[i]
-            ctq[i] = 0.0
+    if singletons:
+        if bounds is not None:
+            if bounds.size > 2:
+                _singleton_rates_chunked(bounds, r)
+                return
+        _singleton_rates(0, n, r)
     else:
         cfx[:] = 0.0
         cfy[:] = 0.0

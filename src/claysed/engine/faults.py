@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numba
+import numpy as np
 
 OK = 0
 FAULT_NONFINITE_FORCE = 1
@@ -36,12 +37,40 @@ def nonfinite_force(fx, fy, i, t, fault):
 
 
 @numba.njit(cache=True)
-def check_finite(fx, fy, t, fault):
-    """OK, or FAULT_NONFINITE_FORCE for the first particle with a non-finite force."""
-    for i in range(fx.size):
+def _first_nonfinite(lo, hi, fx, fy):
+    """The first particle of lo..hi-1 with a non-finite force component, or -1."""
+    for i in range(lo, hi):
         if not (math.isfinite(fx[i]) and math.isfinite(fy[i])):
-            return nonfinite_force(fx, fy, i, t, fault)
-    return OK
+            return i
+    return -1
+
+
+@numba.njit(cache=True, parallel=True)
+def _first_nonfinite_chunked(bounds, fx, fy):
+    chunks = bounds.size - 1
+    bad = np.empty(chunks, np.int64)
+    for c in numba.prange(chunks):
+        bad[c] = _first_nonfinite(bounds[c], bounds[c + 1], fx, fy)
+    for c in range(chunks):  # the first chunk that found one holds the first particle
+        if bad[c] >= 0:
+            return bad[c]
+    return -1
+
+
+@numba.njit(cache=True)
+def check_finite(fx, fy, t, fault, bounds=None):
+    """OK, or FAULT_NONFINITE_FORCE for the first particle with a non-finite force.
+    ``bounds``: row chunks searched in parallel when there is more than one (the same
+    particle)."""
+    bad = -1
+    if bounds is not None:
+        if bounds.size > 2:
+            bad = _first_nonfinite_chunked(bounds, fx, fy)
+        else:
+            bad = _first_nonfinite(0, fx.size, fx, fy)
+    else:
+        bad = _first_nonfinite(0, fx.size, fx, fy)
+    return nonfinite_force(fx, fy, bad, t, fault) if bad >= 0 else OK
 
 
 @numba.njit(cache=True)

@@ -287,27 +287,59 @@ def neighbour_list(b, p, group, capacity, bounds=None):
 
 
 @numba.njit(cache=True)
-def max_displacement_sq(x, y, x_ref, y_ref):
-    m = 0.0
-    for i in range(x.size):
-        dx, dy = x[i] - x_ref[i], y[i] - y_ref[i]
-        m = max(m, dx * dx + dy * dy)
-    return m
-
-
-@numba.njit(cache=True)
-def largest_closing(x, y, x_ref, y_ref):
-    """The sum of the two largest displacements since (x_ref, y_ref): no pair's gap can
-    have shrunk by more, so a list built with skin s holds every pair within the cutoff
-    while this stays below s (a sharper test than twice the largest displacement)."""
+def _displacement_rows(lo, hi, x, y, x_ref, y_ref):
+    """The largest and second largest squared displacement of particles lo..hi-1."""
     first, second = 0.0, 0.0
-    for i in range(x.size):
+    for i in range(lo, hi):
         dx, dy = x[i] - x_ref[i], y[i] - y_ref[i]
         d = dx * dx + dy * dy
         if d > first:
             first, second = d, first
         elif d > second:
             second = d
+    return first, second
+
+
+@numba.njit(cache=True, parallel=True)
+def _displacements_chunked(bounds, x, y, x_ref, y_ref):
+    """:func:`_displacement_rows` over the chunks of ``bounds`` in parallel, merged: the
+    two largest of all (a maximum does not depend on the order)."""
+    chunks = bounds.size - 1
+    top = np.empty((chunks, 2))
+    for c in numba.prange(chunks):
+        top[c, 0], top[c, 1] = _displacement_rows(bounds[c], bounds[c + 1], x, y, x_ref, y_ref)
+    first, second = 0.0, 0.0
+    for c in range(chunks):
+        for d in (top[c, 0], top[c, 1]):
+            if d > first:
+                first, second = d, first
+            elif d > second:
+                second = d
+    return first, second
+
+
+@numba.njit(cache=True)
+def _largest_two(x, y, x_ref, y_ref, bounds):
+    if bounds is not None:
+        if bounds.size > 2:
+            return _displacements_chunked(bounds, x, y, x_ref, y_ref)
+    return _displacement_rows(0, x.size, x, y, x_ref, y_ref)
+
+
+@numba.njit(cache=True)
+def max_displacement_sq(x, y, x_ref, y_ref, bounds=None):
+    """The largest squared displacement since (x_ref, y_ref); ``bounds``: row chunks run
+    in parallel when there is more than one (the same value)."""
+    return _largest_two(x, y, x_ref, y_ref, bounds)[0]
+
+
+@numba.njit(cache=True)
+def largest_closing(x, y, x_ref, y_ref, bounds=None):
+    """The sum of the two largest displacements since (x_ref, y_ref): no pair's gap can
+    have shrunk by more, so a list built with skin s holds every pair within the cutoff
+    while this stays below s (a sharper test than twice the largest displacement).
+    ``bounds``: row chunks run in parallel when there is more than one (the same value)."""
+    first, second = _largest_two(x, y, x_ref, y_ref, bounds)
     return math.sqrt(first) + math.sqrt(second)
 
 
