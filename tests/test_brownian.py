@@ -213,6 +213,25 @@ def test_brownian_run_is_bit_identical_for_any_chunking(monkeypatch, ionic_stren
             assert np.array_equal(getattr(runs[0], name), getattr(other, name), equal_nan=True), name
 
 
+def test_brownian_run_above_the_serial_threshold_is_bit_identical_on_two_threads():
+    # the real chunking (run.force_chunks, no monkeypatch): 2,500 particles at 1 M run the
+    # threaded passes of the Brownian step (noise kicks, moves, walls, barrier candidates,
+    # list rebuilds, displacements, drag geometry) on 2 chunks, first with every cluster a
+    # single sphere (the fused pass), then with rigid clusters after the first captures
+    n = run.PARALLEL_MIN_PARTICLES + 500
+    if run.force_chunks(n, 2).size != 3:
+        pytest.skip("Numba has fewer than 2 threads")
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 1.0},
+                       "particles": {"num_particles": n},
+                       "numerics": {"duration": 0.01, "frame_interval": 0.005}})
+    serial, threaded = (simulate(cfg, progress=False, threads=t) for t in (1, 2))
+    assert serial.counters["barrier_captures"] > 0 and serial.counters["neighbour_rebuilds"] > 1
+    assert np.unique(serial.aggregate_id[-1]).size < n
+    for name in ("x", "y", "aggregate_id", "bond_time"):
+        assert np.array_equal(getattr(serial, name), getattr(threaded, name), equal_nan=True), name
+    assert serial.counters == threaded.counters
+
+
 def test_brownian_refusals_name_the_key():
     base = {"physics": {"brownian": True}, "numerics": {"duration": 0.1, "frame_interval": 0.05}}
     with pytest.raises(ConfigError, match="physics.temperature"):
