@@ -35,14 +35,16 @@ log = logging.getLogger("claysed.simulate")
 METHOD = "overdamped-rigid-capture"
 BROWNIAN_METHOD = "brownian-rigid-clusters-splitting-probability"
 CHECKPOINT_VERSION = 4  # 2: image_x per frame; 3: image_y per frame; 4: trap bonds and cores
-# Fewer particles than this run the pair forces serially whatever ``threads`` says: below it
-# a parallel region's launch costs more than it saves (fixed-step mode, idle 2-core machine:
-# 2 threads give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).
+# Fewer particles than this run serially whatever ``threads`` says: below it a parallel
+# region's launch costs more than it saves (fixed-step mode, idle 2-core machine: 2 threads
+# give 1.05x at 1,000 particles, 1.33x at 2,000 and 1.6x at 7,000).  The same chunks split
+# the pair forces, the fixed-step Euler pass and the per-particle passes of a Brownian step.
 PARALLEL_MIN_PARTICLES = 2000
 
 
 def force_chunks(n: int, threads: int) -> np.ndarray:
-    """Row chunks of the pair-force loop and of the fixed-step Euler pass for ``n``
+    """Row chunks of the pair-force loop, of the fixed-step Euler pass and of the passes of
+    a Brownian step (noise, moves, barrier candidates, list rebuilds, ...) for ``n``
     particles on ``threads`` threads (at most Numba's thread count, NUMBA_NUM_THREADS).
     Results are bit-identical for every chunking; only the wall time changes."""
     threads = max(1, min(int(threads), numba.get_num_threads()))
@@ -277,8 +279,9 @@ def simulate(config: RunConfig, *, checkpoint: str | Path | None = None, resume:
     progress : bool
         Show a progress bar (terminal) or log lines (otherwise) on stderr.
     threads : int
-        Threads of the pair-force loop and of the fixed-step Euler pass (serial below
-        ``PARALLEL_MIN_PARTICLES`` particles).  The trajectory does not depend on it.
+        Threads of the pair-force loop, of the fixed-step Euler pass and of the
+        per-particle passes of a Brownian step (serial below ``PARALLEL_MIN_PARTICLES``
+        particles).  The trajectory does not depend on it.
         Default 1: on a machine whose cores are busy with other jobs (parallel Snakemake
         jobs), a thread that waits for a core stalls every parallel region, and 2 threads
         then run several times slower than 1.
