@@ -164,13 +164,15 @@ _COUNT, _FILL, _APPEND = 0, 1, 2
 def _build_chunked(bounds, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start,
                    capacity, box_h, periodic_y):
     """:func:`build_neighbours`'s scan and sort in the parallel row chunks of ``bounds``,
-    the same list: each chunk appends its rows into its share of a buffer of
-    ``capacity`` and sorts them there, then the shares are joined in chunk order; if one
-    does not fit, each chunk counts its rows, then fills them."""
+    the same list: each chunk appends its rows into its own share of a buffer (twice its
+    rows' part of ``capacity``, at most all of it) and sorts them there, then the shares
+    are joined in chunk order; if one does not fit, each chunk counts its rows, then
+    fills them."""
     n, chunks = x.size, bounds.size - 1
     off = np.empty(chunks + 1, np.int64)
-    for c in range(chunks + 1):  # each chunk's share of the buffer, by its rows, plus room
-        off[c] = capacity * bounds[c] // max(n, 1) + 64 * c
+    off[0] = 0
+    for c in range(chunks):  # each chunk's share: twice its rows' part (rows differ in length), at most all
+        off[c + 1] = off[c] + min(capacity, 2 * capacity * (bounds[c + 1] - bounds[c]) // max(n, 1)) + 64
     buffer = np.empty(off[chunks], np.int64)
     ends = np.full(chunks, -1, np.int64)
     if capacity > 0:
