@@ -22,9 +22,10 @@ def external_forces(b, fx, fy):
 
 
 @numba.njit(cache=True)
-def _singleton_walls(b, x, y, p, side, floor, top, factor):
+def singleton_walls(lo, hi, b, x, y, p, side, floor, top, factor):
+    """:func:`enforce_walls` for particles lo..hi-1 while every cluster is one sphere."""
     radius, mobile, box_w, box_h = b.radius, b.mobile, p.box_w, p.box_h
-    for i in range(x.size):
+    for i in range(lo, hi):
         if mobile[i]:
             if side:
                 x[i] += factor * (max(radius[i] - x[i], 0.0) - max(x[i] + radius[i] - box_w, 0.0))
@@ -44,7 +45,7 @@ def enforce_walls(b, x, y, p, push, singletons, factor=1.0):
     if not (side or top or floor):
         return
     if singletons:
-        _singleton_walls(b, x, y, p, side, floor, top, factor)
+        singleton_walls(0, x.size, b, x, y, p, side, floor, top, factor)
         return
     n, label, radius, mobile = x.size, b.label, b.radius, b.mobile
     for i in range(4 * n):
