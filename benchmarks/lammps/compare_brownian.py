@@ -501,7 +501,8 @@ def run(args) -> None:
         print(f"\n== throughput: Brownian, dt = {args.dt:g} s, same N, forces, dt, steps; medians of {args.repeats} "
               "alternating runs ==")
         print("claysed: wall/CPU time of one brownian.advance (includes its first neighbour list); 2 workers = "
-              "NUMBA_NUM_THREADS=2 (the pair loop and the per-particle passes threaded, serial below 2,000 particles, as simulate()).  LAMMPS: "
+              "NUMBA_NUM_THREADS=2 (the pair loop and the per-particle passes threaded, serial below 2,000 "
+              "particles, as simulate()).  LAMMPS: "
               "Loop time (setup excluded), CPU = loop x %CPU x ranks.  ratio = LAMMPS time / claysed time = "
               "claysed particle-steps/s over LAMMPS's (target >= 2 on 1 core, >= 1 with 2 workers)")
         rows = throughput(args, workdir, table, {n: systems[n] for n in sizes}, kT)
