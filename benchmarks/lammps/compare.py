@@ -204,18 +204,22 @@ def claysed_child(args) -> None:
     print(json.dumps({"wall": wall, "steps": args.steps, "numba_threads": numba.get_num_threads()}))
 
 
-def run_claysed(args, system_path: Path, steps: int, threads: int, out: Path | None = None) -> dict:
+def run_child(script: str, flags: list[str], threads: int, out: Path | None = None) -> dict:
+    """Run ``script`` as a claysed child process on ``threads`` Numba threads (its own
+    process, so the thread count is fresh) and return the JSON of its last output line."""
     env = dict(os.environ, NUMBA_NUM_THREADS=str(threads), OMP_NUM_THREADS="1")
-    cmd = [sys.executable, __file__, "--child-system", str(system_path), "--steps", str(steps),
-           "--dt", repr(args.dt), "--ionic-strength", repr(args.ionic_strength),
-           "--surface-potential", repr(args.surface_potential), "--cutoff", repr(args.cutoff),
-           "--skin", repr(args.skin)]
-    if out is not None:
-        cmd += ["--child-out", str(out)]
+    cmd = [sys.executable, script, *flags] + (["--child-out", str(out)] if out is not None else [])
     done = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if done.returncode != 0:
         raise RuntimeError(f"claysed child failed:\n{done.stderr[-3000:]}")
     return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def run_claysed(args, system_path: Path, steps: int, threads: int, out: Path | None = None) -> dict:
+    return run_child(__file__, ["--child-system", str(system_path), "--steps", str(steps), "--dt", repr(args.dt),
+                                "--ionic-strength", repr(args.ionic_strength), "--surface-potential",
+                                repr(args.surface_potential), "--cutoff", repr(args.cutoff), "--skin",
+                                repr(args.skin)], threads, out)
 
 
 # --- LAMMPS side ----------------------------------------------------------------------------

@@ -127,15 +127,8 @@ def claysed_child(args) -> None:
 
 def run_claysed(args, system_path: Path, steps: int, threads: int, t_end: float = 1.0,
                 out: Path | None = None) -> dict:
-    env = dict(os.environ, NUMBA_NUM_THREADS=str(threads), OMP_NUM_THREADS="1")
-    cmd = [sys.executable, __file__, "--child-system", str(system_path), "--steps", str(steps),
-           "--t-end", repr(t_end)] + common_flags(args)
-    if out is not None:
-        cmd += ["--child-out", str(out)]
-    done = subprocess.run(cmd, capture_output=True, text=True, env=env)
-    if done.returncode != 0:
-        raise RuntimeError(f"claysed child failed:\n{done.stderr[-3000:]}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return compare.run_child(__file__, ["--child-system", str(system_path), "--steps", str(steps), "--t-end",
+                                        repr(t_end)] + common_flags(args), threads, out)
 
 
 def common_flags(args) -> list[str]:

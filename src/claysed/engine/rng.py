@@ -96,17 +96,17 @@ def _unit(word):
 
 
 @numba.njit(cache=True)
-def uniforms4(seed, step, index, stream):
-    """Four independent uniforms in (0, 1) for (seed, step, index, stream)."""
-    w0, w1, w2, w3 = philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(0),
-                                np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
-    return _unit(w0), _unit(w1), _unit(w2), _unit(w3)
+def _block(seed, step, index, stream, extra):
+    """The Philox block of counter (step, index, stream, extra) under the run's key."""
+    return philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(extra),
+                      np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
 
 
 @numba.njit(cache=True)
-def _block(seed, step, index, stream, extra):
-    return philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(extra),
-                      np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
+def uniforms4(seed, step, index, stream):
+    """Four independent uniforms in (0, 1) for (seed, step, index, stream)."""
+    w0, w1, w2, w3 = _block(seed, step, index, stream, 0)
+    return _unit(w0), _unit(w1), _unit(w2), _unit(w3)
 
 
 @numba.njit(cache=True, inline="always")
