@@ -47,6 +47,45 @@ def test_one_pass_build_equals_the_two_pass_build(periodic):
     assert got == want
 
 
+def _brute_force(x, y, radius, label, box_w, periodic, reach, box_h, periodic_y):
+    dx = x[None, :] - x[:, None]
+    if periodic:
+        dx -= box_w * np.floor(dx / box_w + 0.5)
+    dy = y[None, :] - y[:, None]
+    if periodic_y:
+        dy -= box_h * np.floor(dy / box_h + 0.5)
+    gap = np.hypot(dx, dy) - radius[:, None] - radius[None, :]
+    return {(i, j) for i, j in zip(*np.nonzero(np.triu(gap < reach, 1))) if label[i] != label[j]}
+
+
+# Boxes from one to many columns and bands wide: the half stencil's wrapped windows, a
+# window that would overlap itself (the whole band once), one or two periodic bands
+# (whose next band is itself or the other), and unwrapped images outside the box.
+@pytest.mark.parametrize("periodic, periodic_y", [(True, False), (False, False), (True, True), (False, True)])
+@pytest.mark.parametrize("box_w, box_h", [(1.5e-6, 12e-6), (4e-6, 3e-6), (7e-6, 5e-6), (11e-6, 2.5e-6),
+                                          (25e-6, 9e-6)])
+def test_list_is_the_brute_force_list_in_narrow_and_periodic_boxes(periodic, periodic_y, box_w, box_h):
+    rng = np.random.default_rng(11)
+    n = 220
+    x, y = rng.uniform(0, box_w, n), rng.uniform(0, box_h, n)
+    x[:10] += box_w * rng.integers(-2, 3, 10)  # images of the periodic axes, or outside the walls
+    y[10:20] += box_h * rng.integers(-2, 3, 10)
+    radius = rng.uniform(0.025e-6, 0.5e-6, n)
+    label = np.arange(n)
+    label[1::9] = label[0::9][: label[1::9].size]
+    reach = 1.2e-6
+    want = _brute_force(x, y, radius, label, box_w, periodic, reach, box_h, periodic_y)
+    assert len(want) > 50
+    for bounds in (None, np.array([0, n]), np.array([0, 1, 97, 219, 220])):
+        for capacity in (0, 1, 10 * n):
+            start, idx = neighbours.build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h, periodic_y,
+                                                     capacity, bounds)
+            assert np.all(np.diff(start) >= 0) and start[-1] == idx.size
+            rows = [idx[start[i]:start[i + 1]] for i in range(n)]
+            assert all(np.all(np.diff(r) > 0) and np.all(r > i) for i, r in enumerate(rows))  # sorted, j > i
+            assert {(i, int(j)) for i, r in enumerate(rows) for j in r} == want
+
+
 def test_largest_closing_is_the_sum_of_the_two_largest_displacements():
     rng = np.random.default_rng(5)
     x0, y0 = rng.normal(size=300), rng.normal(size=300)

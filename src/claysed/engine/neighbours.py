@@ -40,15 +40,23 @@ def min_image(dx, box_w, periodic):
     return dx
 
 
+#: Columns per band: a band is one reach (2 r_max + reach) high and this many columns wide
+#: per reach, so a particle's window of candidates covers about 2 + 2 / _COLUMNS reaches in x
+#: instead of three, and lies in one contiguous run of the cell order per band.
+_COLUMNS = 4
+
+
 @numba.njit(cache=True)
 def _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y):
-    """Bin particles into square cells of side 2 r_max + reach (columns span the period
-    when periodic, or the box plus a cell each side; rows span the period when
-    ``periodic_y``, else the particles' heights), or larger: at most about four cells
-    per particle, so that a box far larger than its particles does not allocate (box /
-    cell)^2 empty cells (1e11 of them for 10 nm particles in a 1 m box).  A larger cell
-    finds the same pairs, and rows are sorted, so the list does not depend on it.
-    Returns (ncx, ncy, cell of each particle, CSR start of each cell, particles by cell)."""
+    """Bin particles into bands (rows) at least 2 r_max + reach high and columns a
+    ``_COLUMNS``-th of that wide (columns span the period when periodic, or the box plus a
+    band height each side; bands span the period when ``periodic_y``, else the particles'
+    heights).  The band height grows so that there are at most about four bands' squares per
+    particle: a box far larger than its particles does not allocate (box / cell)^2 empty
+    cells (1e11 of them for 10 nm particles in a 1 m box).  Larger cells find the same pairs,
+    and rows are sorted, so the list does not depend on them.  Returns (ncx, ncy, the
+    columns m a neighbour can lie away, cell of each particle, CSR start of each cell in
+    row-major order, particles by cell)."""
     n = x.size
     rmax = 0.0
     ymin, ymax = y[0], y[0]
@@ -60,9 +68,10 @@ def _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y):
         ymin, ymax = 0.0, box_h
     cell = 2.0 * rmax + reach
     cell = max(cell, math.sqrt((box_w + 2.0 * cell) * (ymax - ymin + cell) / (4.0 * n)))
-    ncx = max(1, int(box_w // cell)) if periodic else max(1, int((box_w + 2 * cell) // cell))
+    column = cell / _COLUMNS
+    ncx = max(1, int(box_w // column)) if periodic else max(1, int((box_w + 2 * cell) // column))
     ncy = max(1, int(box_h // cell)) if periodic_y else max(1, int((ymax - ymin) // cell) + 1)
-    cw = box_w / ncx if periodic else cell
+    cw = box_w / ncx if periodic else column
     ch = box_h / ncy if periodic_y else cell
     cell_of = np.empty(n, np.int64)
     count = np.zeros(ncx * ncy + 1, np.int64)
@@ -80,66 +89,91 @@ def _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y):
     for i in range(n):
         items[fill[cell_of[i]]] = i
         fill[cell_of[i]] += 1
-    return ncx, ncy, cell_of, count, items
+    m = _COLUMNS if cw * _COLUMNS >= cell else int(math.ceil(cell / cw))  # columns within `cell` in x
+    return ncx, ncy, m, cell_of, count, items
+
+
+@numba.njit(cache=True, inline="always")
+def _window(count, row, cx, m, ncx, periodic):
+    """The cells of band ``row`` (its first cell index) within m columns of column cx, as
+    at most two runs [a0, a1), [b0, b1) of the cell order (two where the window wraps
+    around a periodic side; the whole band once where it would overlap itself)."""
+    if periodic and 2 * m + 1 >= ncx:
+        return count[row], count[row + ncx], 0, 0
+    if not periodic:
+        return count[row + max(cx - m, 0)], count[row + min(cx + m, ncx - 1) + 1], 0, 0
+    if cx - m < 0:
+        return count[row], count[row + cx + m + 1], count[row + ncx + cx - m], count[row + ncx]
+    if cx + m >= ncx:
+        return count[row + cx - m], count[row + ncx], count[row], count[row + cx + m + 1 - ncx]
+    return count[row + cx - m], count[row + cx + m + 1], 0, 0
 
 
 @numba.njit(cache=True)
-def _offsets(ncells, periodic):
-    """Neighbour cell offsets along one axis: three distinct cells at most (a period of
-    one or two cells has fewer)."""
-    if ncells >= 3 or not periodic:
-        return np.array([-1, 0, 1])
-    return np.array([0]) if ncells == 1 else np.array([0, 1])
+def _scan_pairs(t_lo, t_hi, end, limit, x, y, radius, label, box_w, periodic, reach, ncx, ncy, m, cell_of, count,
+                items, lo_out, hi_out, box_h, periodic_y):
+    """Find every listed pair (different groups, surface gap below ``reach``) once, from the
+    particles at positions t_lo..t_hi-1 of the cell order: each pairs with the particles
+    after it in its own band up to m columns to its right, and with those of the next band
+    up to m columns either side (a half stencil; minimum image along each periodic axis).
+    Appends the pairs (lower index, higher index) at lo_out, hi_out[end:limit] and returns
+    the new end, or -1 if they did not fit.  A candidate is written before it is tested and
+    kept by advancing ``end``: no branch on the test.  The gap is computed from the lower
+    index, as every pass that reads the list computes it.  (The test is written out in the
+    loop: a call passing the arrays cost more than the test.)"""
+    # with two periodic bands the next band of the second is the first: each pair of bands once
+    next_bands = ncy - 1 if (not periodic_y or ncy <= 2) else ncy
+    whole = periodic and 2 * m + 1 >= ncx
+    for t in range(t_lo, t_hi):
+        i = items[t]
+        cy = cell_of[i] // ncx
+        cx = cell_of[i] - cy * ncx
+        row = cy * ncx
+        # four runs of the cell order: the rest of the own band's window and its part
+        # wrapped around a periodic side, then the next band's window (two runs likewise)
+        r0, r1 = t + 1, count[row + ncx] if (whole or cx + m >= ncx) else count[row + cx + m + 1]
+        r2 = count[row]
+        r3 = count[row + cx + m + 1 - ncx] if (periodic and not whole and cx + m >= ncx) else r2
+        r4, r5, r6, r7 = 0, 0, 0, 0
+        if cy < next_bands:
+            r4, r5, r6, r7 = _window(count, (cy + 1 if cy + 1 < ncy else 0) * ncx, cx, m, ncx, periodic)
+        if end + (r1 - r0) + (r3 - r2) + (r5 - r4) + (r7 - r6) > limit:
+            return -1
+        for run in range(4):
+            u_lo = r0 if run == 0 else (r2 if run == 1 else (r4 if run == 2 else r6))
+            u_hi = r1 if run == 0 else (r3 if run == 1 else (r5 if run == 2 else r7))
+            for u in range(u_lo, u_hi):
+                j = items[u]
+                lo, hi = min(i, j), max(i, j)
+                dx = min_image(x[hi] - x[lo], box_w, periodic)
+                dy = min_image(y[hi] - y[lo], box_h, periodic_y)
+                lo_out[end] = lo
+                hi_out[end] = hi
+                end += (label[lo] != label[hi]) & (math.sqrt(dx * dx + dy * dy) - radius[lo] - radius[hi] < reach)
+    return end
 
 
 @numba.njit(cache=True)
-def _scan_pairs(lo, hi, end, limit, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items,
-                start, idx, mode, box_h, periodic_y):
-    """Visit the pairs (i, j > i), i in lo..hi-1, of different clusters in neighbouring
-    cells within ``reach`` of surface gap (minimum image along each periodic axis): count
-    them per row into start[i + 1] (``mode`` _COUNT), write j at idx[start[i]...] (_FILL),
-    or append them row after row into idx[end:limit], setting start[i] (_APPEND).  Returns
-    the end of what _APPEND wrote, or -1 if it ran out of room (0 in the other modes)."""
-    offsets, offsets_y = _offsets(ncx, periodic), _offsets(ncy, periodic_y)
-    for i in range(lo, hi):
-        if mode == _APPEND:
-            start[i] = end
-        pos = start[i]
-        cx, cy = cell_of[i] % ncx, cell_of[i] // ncx
-        for oy in offsets_y:
-            ky = cy + oy
-            if periodic_y:
-                ky = ky % ncy
-            elif ky < 0 or ky >= ncy:
-                continue
-            for ox in offsets:
-                kx = cx + ox
-                if periodic:
-                    kx = kx % ncx
-                elif kx < 0 or kx >= ncx:
-                    continue
-                k = ky * ncx + kx
-                for t in range(count[k], count[k + 1]):
-                    j = items[t]
-                    if j <= i or label[j] == label[i]:
-                        continue
-                    dx = min_image(x[j] - x[i], box_w, periodic)
-                    dy = min_image(y[j] - y[i], box_h, periodic_y)
-                    dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
-                    if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: no square root
-                        continue
-                    if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
-                        if mode == _APPEND:
-                            if end == limit:
-                                return -1
-                            idx[end] = j
-                            end += 1
-                        elif mode == _FILL:
-                            idx[pos] = j
-                            pos += 1
-                        else:
-                            start[i + 1] += 1
-    return end if mode == _APPEND else 0
+def _count_rows(r_lo, r_hi, lo_out, spans, start):
+    """start[i + 1] = the number of found pairs whose lower index is i, for rows r_lo..r_hi-1."""
+    for s in range(spans.shape[0]):
+        for t in range(spans[s, 0], spans[s, 1]):
+            i = lo_out[t]
+            if r_lo <= i < r_hi:
+                start[i + 1] += 1
+
+
+@numba.njit(cache=True)
+def _fill_rows(r_lo, r_hi, lo_out, hi_out, spans, start, idx):
+    """Write the found pairs of rows r_lo..r_hi-1 into their rows of idx, then sort each row."""
+    fill = start[r_lo:r_hi].copy()
+    for s in range(spans.shape[0]):
+        for t in range(spans[s, 0], spans[s, 1]):
+            i = lo_out[t]
+            if r_lo <= i < r_hi:
+                idx[fill[i - r_lo]] = hi_out[t]
+                fill[i - r_lo] += 1
+    _sort_rows(r_lo, r_hi, start, idx, start[r_hi])
 
 
 @numba.njit(cache=True)
@@ -157,59 +191,68 @@ def _sort_rows(lo, hi, start, idx, last_end):
             idx[b + 1] = v
 
 
-_COUNT, _FILL, _APPEND = 0, 1, 2
+@numba.njit(cache=True)
+def _shares(bounds, capacity, n):
+    """Where each chunk's share of the pair buffer starts (and the end): twice its part of
+    ``capacity`` (the bands at the bottom of a settled box hold more pairs), at most all."""
+    chunks = bounds.size - 1
+    off = np.empty(chunks + 1, np.int64)
+    off[0] = 0
+    for c in range(chunks):
+        off[c + 1] = off[c] + min(capacity, 2 * capacity * (bounds[c + 1] - bounds[c]) // max(n, 1)) + 64
+    return off
 
 
 @numba.njit(cache=True, parallel=True)
-def _build_chunked(bounds, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start,
-                   capacity, box_h, periodic_y):
-    """:func:`build_neighbours`'s scan and sort in the parallel row chunks of ``bounds``,
-    the same list: each chunk appends its rows into its own share of a buffer (twice its
-    rows' part of ``capacity``, at most all of it) and sorts them there, then the shares
-    are joined in chunk order; if one does not fit, each chunk counts its rows, then
-    fills them."""
-    n, chunks = x.size, bounds.size - 1
-    off = np.empty(chunks + 1, np.int64)
-    off[0] = 0
-    for c in range(chunks):  # each chunk's share: twice its rows' part (rows differ in length), at most all
-        off[c + 1] = off[c] + min(capacity, 2 * capacity * (bounds[c + 1] - bounds[c]) // max(n, 1)) + 64
-    buffer = np.empty(off[chunks], np.int64)
-    ends = np.full(chunks, -1, np.int64)
-    if capacity > 0:
+def _build_chunked(bounds, scan, capacity, n):
+    """:func:`build_neighbours` in the parallel chunks of ``bounds``: each chunk appends the
+    pairs it finds from its positions of the cell order into its own share of a buffer
+    (:func:`_shares`; all chunks again with twice the capacity if one did not fit), then
+    each chunk counts and fills its own rows from all shares.  ``scan``: the arguments of
+    :func:`_scan_pairs` from x to items, then box_h, periodic_y."""
+    x, y, radius, label, box_w, periodic, reach, ncx, ncy, m, cell_of, count, items, box_h, periodic_y = scan
+    chunks = bounds.size - 1
+    while True:
+        off = _shares(bounds, capacity, n)
+        lo_out, hi_out, spans = np.empty(off[chunks], np.int64), np.empty(off[chunks], np.int64), np.empty(
+            (chunks, 2), np.int64)
         for c in numba.prange(chunks):
-            ends[c] = _scan_pairs(bounds[c], bounds[c + 1], off[c], off[c + 1], x, y, radius, label, box_w,
-                                  periodic, reach, ncx, ncy, cell_of, count, items, start, buffer, _APPEND, box_h,
-                                  periodic_y)
-            if ends[c] >= 0:
-                _sort_rows(bounds[c], bounds[c + 1], start, buffer, ends[c])
-    fits = True
-    final = np.empty(chunks + 1, np.int64)
-    final[0] = 0
-    for c in range(chunks):
-        fits = fits and ends[c] >= 0
-        final[c + 1] = final[c] + ends[c] - off[c]
-    if fits:
-        idx = np.empty(final[chunks], np.int64)
-        for c in numba.prange(chunks):
-            shift = final[c] - off[c]
-            for i in range(bounds[c], bounds[c + 1]):
-                start[i] += shift
-            for t in range(off[c], ends[c]):
-                idx[t + shift] = buffer[t]
-        start[n] = final[chunks]
-        return start, idx
-    for i in range(n + 1):
-        start[i] = 0
+            spans[c, 0] = off[c]
+            spans[c, 1] = _scan_pairs(bounds[c], bounds[c + 1], off[c], off[c + 1], x, y, radius, label, box_w,
+                                      periodic, reach, ncx, ncy, m, cell_of, count, items, lo_out, hi_out, box_h,
+                                      periodic_y)
+        if spans[:, 1].min() >= 0:
+            break
+        capacity = 2 * capacity + 64
+    start = np.zeros(n + 1, np.int64)
     for c in numba.prange(chunks):
-        _scan_pairs(bounds[c], bounds[c + 1], 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of,
-                    count, items, start, buffer, _COUNT, box_h, periodic_y)
+        _count_rows(bounds[c], bounds[c + 1], lo_out, spans, start)
     for i in range(n):
         start[i + 1] += start[i]
     idx = np.empty(start[n], np.int64)
     for c in numba.prange(chunks):
-        _scan_pairs(bounds[c], bounds[c + 1], 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of,
-                    count, items, start, idx, _FILL, box_h, periodic_y)
-        _sort_rows(bounds[c], bounds[c + 1], start, idx, start[bounds[c + 1]])
+        _fill_rows(bounds[c], bounds[c + 1], lo_out, hi_out, spans, start, idx)
+    return start, idx
+
+
+@numba.njit(cache=True)
+def _build_serial(scan, capacity, n):
+    """:func:`_build_chunked` in one chunk, without a parallel region."""
+    x, y, radius, label, box_w, periodic, reach, ncx, ncy, m, cell_of, count, items, box_h, periodic_y = scan
+    spans = np.zeros((1, 2), np.int64)
+    while True:
+        lo_out, hi_out = np.empty(capacity + 64, np.int64), np.empty(capacity + 64, np.int64)
+        spans[0, 1] = _scan_pairs(0, n, 0, capacity + 64, x, y, radius, label, box_w, periodic, reach, ncx, ncy, m,
+                                  cell_of, count, items, lo_out, hi_out, box_h, periodic_y)
+        if spans[0, 1] >= 0:
+            break
+        capacity = 2 * capacity + 64
+    start = np.zeros(n + 1, np.int64)
+    _count_rows(0, n, lo_out, spans, start)
+    for i in range(n):
+        start[i + 1] += start[i]
+    idx = np.empty(start[n], np.int64)
+    _fill_rows(0, n, lo_out, hi_out, spans, start, idx)
     return start, idx
 
 
@@ -218,38 +261,18 @@ def build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h=1.0, per
                      bounds=None):
     """Half Verlet list (j > i, sorted) of pairs from different clusters whose surface gap
     is below ``reach``; returns CSR arrays (start[n+1], idx).  ``box_h`` is the period in y
-    when ``periodic_y``.  With ``capacity`` (a guess of the number of pairs, e.g. from the
-    last list) one pass appends the rows into a buffer that large; if they do not fit, or
-    without it, one pass counts the rows and a second fills them.  ``bounds`` (row chunks,
-    :func:`claysed.engine.run.force_chunks`): the scan and sort run in parallel chunks when
-    there is more than one.  The list is the same in every case."""
+    when ``periodic_y``.  ``capacity``: a guess of the number of pairs (e.g. from the last
+    list; 0: four per particle), doubled until the pairs fit.  ``bounds`` (row chunks,
+    :func:`claysed.engine.run.force_chunks`): the scan and the rows run in parallel chunks
+    when there is more than one.  The list is the same in every case."""
     n = x.size
-    ncx, ncy, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y)
-    start = np.zeros(n + 1, np.int64)
+    ncx, ncy, m, cell_of, count, items = _cell_list(x, y, radius, box_w, periodic, reach, box_h, periodic_y)
+    scan = (x, y, radius, label, box_w, periodic, reach, ncx, ncy, m, cell_of, count, items, box_h, periodic_y)
+    capacity = capacity if capacity > 0 else 4 * n
     if bounds is not None:
         if bounds.size > 2:
-            return _build_chunked(bounds, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count,
-                                  items, start, capacity, box_h, periodic_y)
-    if capacity > 0:
-        idx = np.empty(capacity, np.int64)
-        end = _scan_pairs(0, n, 0, capacity, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count,
-                          items, start, idx, _APPEND, box_h, periodic_y)
-        if end >= 0:
-            start[n] = end
-            idx = idx[:end]
-            _sort_rows(0, n, start, idx, end)
-            return start, idx
-        start[:] = 0
-    idx = np.empty(0, np.int64)
-    _scan_pairs(0, n, 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx,
-                _COUNT, box_h, periodic_y)
-    for i in range(n):
-        start[i + 1] += start[i]
-    idx = np.empty(start[n], np.int64)
-    _scan_pairs(0, n, 0, 0, x, y, radius, label, box_w, periodic, reach, ncx, ncy, cell_of, count, items, start, idx,
-                _FILL, box_h, periodic_y)
-    _sort_rows(0, n, start, idx, start[n])
-    return start, idx
+            return _build_chunked(bounds, scan, capacity, n)
+    return _build_serial(scan, capacity, n)
 
 
 @numba.njit(cache=True)
