@@ -13,6 +13,12 @@ References, each computed or cited here, never taken from the engine:
   the paper: a search of the stored sources found no page giving it, docs/engine.md).
 * The Rotne-Prager tensor in closed form for two spheres (Rotne & Prager 1969), written out
   by hand below, for the engine's doublet velocities and Brownian statistics.
+* tests/reference/chain_drag.csv: the drag of rigid straight chains of N = 2..8 touching
+  spheres, end-on and broadside, computed by the rigid multiblob method (Usabiaga et al.
+  2016, CAMCoS 11, 217) in benchmarks/make_chain_drag.py (numpy/scipy only, nothing from
+  claysed), converged to 0.03 % (its doublet is Stimson-Jeffery to 0.018 %). Its touching
+  doublet broadside is 0.7245 per sphere, 1.2 % above the 0.716 quoted above, so against
+  it Rotne-Prager is 4.0 % low broadside (docs/engine.md, "Linear chains").
 Rotne-Prager (Kirkwood-Riseman) is a far-field approximation: for a touching doublet it is
 4.6 % below Stimson-Jeffery end-on and 2.9 % below Goldman-Cox-Brenner broadside, so the
 tolerance is 6 % and 5 % (its known error at contact, the worst case).
@@ -21,6 +27,7 @@ tolerance is 6 % and 5 % (its known error at contact, the worst case).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import mpmath as mp
 import numpy as np
@@ -88,6 +95,124 @@ def test_single_sphere_is_stokes_and_the_tensor_rotates_with_the_body():
     assert np.allclose(rot @ tt0 @ rot.T, [[m1[0], m1[1]], [m1[1], m1[2]]], rtol=1e-10, atol=1e-10 * m0[0])
     assert m1[3] == pytest.approx(m0[3], rel=1e-10)
     assert np.allclose(rot @ [m0[4], m0[5]], [m1[4], m1[5]], atol=1e-16)
+
+
+CHAIN_DRAG = pd.read_csv(Path(__file__).parent / "reference" / "chain_drag.csv", comment="#").set_index(
+    ["num_spheres", "orientation"])
+
+
+def _chain_drag(n, a=0.5e-6):
+    """The engine's drag per sphere over 6 pi mu a of n touching spheres in a row along x:
+    end-on (along the row) and broadside (across it, in the plane)."""
+    mxx, _, myy, _, _, _ = hydro.cluster_mobility(2 * a * np.arange(n), np.zeros(n), np.full(n, a), MU)
+    single = 6 * math.pi * MU * a
+    return {"end_on": 1 / mxx / single / n, "broadside": 1 / myy / single / n}
+
+
+def _rotne_prager_pair(i, j, n):
+    """Pair mobility of touching unit spheres i and j of a row of n (viscosity 1, centres
+    r = 2 |i - j| apart), along and across the row, over the self mobility 1 / 6 pi: the
+    Rotne-Prager closed form 6 pi / 8 pi r (2 - 4/3r^2, 1 + 2/3r^2)."""
+    r = 2.0 * abs(i - j)
+    return 0.75 / r * (2 - 4 / (3 * r * r)), 0.75 / r * (1 + 2 / (3 * r * r))
+
+
+def _chain_model(n, pair):
+    """Drag per sphere over 6 pi mu a of a row of n touching spheres, Kirkwood-Riseman with
+    the pair mobility ``pair(i, j, n)`` -> (along, across) over the self mobility, by hand:
+    along and across the row decouple, M f = 1 for each, drag = sum f."""
+    out = {}
+    for name, comp in (("end_on", 0), ("broadside", 1)):
+        mob = np.eye(n)
+        for i in range(n):
+            for j in range(n):
+                if i != j:
+                    mob[i, j] = pair(i, j, n)[comp]
+        out[name] = np.linalg.solve(mob, np.ones(n)).sum() / n
+    return out
+
+
+# Rotne-Prager's error for touching chains, model / reference - 1 (printed by
+# test_rotne_prager_chain_error_is_as_printed below with -s; reference error 0.03 %):
+#   N          2       3       4       5       6       7       8
+#   end-on  -4.63%  -3.58%  -3.49%  -3.28%  -3.14%  -3.02%  -2.91%
+#   broad.  -3.98%  -3.30%  -3.16%  -2.99%  -2.86%  -2.75%  -2.66%
+# Rotne-Prager, a far-field model, misses the near field of touching spheres and
+# under-predicts their drag at every N here, most for the doublet (the 4.6 % against
+# Stimson-Jeffery above); the deficit shrinks slowly with N. Bound: a deficit between 2 % and
+# 5 % for every N and orientation (margins 0.37 and 0.66 points, 12-22 times the reference
+# error). Wrong models
+# and where they leave the band (see test_wrong_chain_models_leave_the_rotne_prager_band):
+#   free draining (drag 1 per sphere)          +38 % to +210 %, every row
+#   Oseen (no a^2 term)                        end-on -17 % to +0.7 % (in the band only at N = 3),
+#                                              broadside +0.4 % to +2.2 %, every row
+#   RP with the a^2 term 3 times too large     end-on +12 % to +13 %, broadside -10 % to -12 %
+#   RP, the first pair (0, 1) dropped          +6 % to +55 %, every row and orientation
+#   RP, the end pair (0, N - 1) dropped        end-on +0.2 % to +55 %, every row; broadside -1.4 % at N = 8
+#   RP cut off beyond next neighbours (r > 4a) N >= 4: +2.8 % to +29 % (N = 2, 3 unchanged)
+RP_DEFICIT = (0.02, 0.05)
+
+
+def _deficits(model):
+    """model(n) -> {"end_on": .., "broadside": ..}: its drag over the reference's, minus 1."""
+    return {(n, o): model(n)[o] / CHAIN_DRAG.loc[(n, o), "drag_per_sphere"] - 1
+            for n in range(2, 9) for o in ("end_on", "broadside")}
+
+
+def _in_band(deficits):
+    return all(-RP_DEFICIT[1] <= d <= -RP_DEFICIT[0] for d in deficits.values())
+
+
+def test_reference_chain_table_is_converged_and_its_doublet_is_stimson_jeffery():
+    assert set(CHAIN_DRAG.index) == {(n, o) for n in range(2, 9) for o in ("end_on", "broadside")}
+    assert (CHAIN_DRAG["error"] / CHAIN_DRAG["drag_per_sphere"] < 5e-4).all()  # converged to < 0.05 %
+    row = CHAIN_DRAG.loc[(2, "end_on")]
+    assert abs(row["drag_per_sphere"] - stimson_jeffery(0.005)) <= row["error"]  # 0.645258 +- 1.7e-4 vs 0.645143
+    # the drag per sphere falls with N, and broadside stays above end-on
+    for o in ("end_on", "broadside"):
+        assert (np.diff(CHAIN_DRAG.xs(o, level="orientation")["drag_per_sphere"]) < 0).all()
+    drag = CHAIN_DRAG["drag_per_sphere"]
+    assert (drag.xs("broadside", level=1) > drag.xs("end_on", level=1)).all()
+
+
+def test_rotne_prager_chain_error_is_as_printed():
+    deficits = _deficits(_chain_drag)
+    for o in ("end_on", "broadside"):
+        print(o, " ".join(f"{deficits[n, o]:+.2%}" for n in range(2, 9)))
+    assert _chain_model(2, _rotne_prager_pair)["end_on"] == pytest.approx(96 / 13 / 12, rel=1e-12)
+    assert deficits[2, "end_on"] == pytest.approx(-0.0463, abs=5e-5)
+    assert deficits[8, "broadside"] == pytest.approx(-0.0266, abs=5e-5)
+
+
+def test_kirkwood_riseman_chains_are_within_the_rotne_prager_band_of_the_reference():
+    assert _in_band(_deficits(_chain_drag))
+    # the engine's chains are the by-hand Rotne-Prager model (_chain_model), so each wrong
+    # model of the next test differs from the engine in the one way it names
+    for n in range(2, 9):
+        hand = _chain_model(n, _rotne_prager_pair)
+        assert _chain_drag(n) == pytest.approx(hand, rel=1e-12)
+
+
+def _scaled_a2(i, j, n):  # the a^2 / r^2 terms three times too large
+    r = 2.0 * abs(i - j)
+    return 0.75 / r * (2 - 4 / (r * r)), 0.75 / r * (1 + 2 / (r * r))
+
+
+WRONG_CHAIN_MODELS = {
+    "free draining": lambda i, j, n: (0.0, 0.0),
+    "Oseen (no a^2 term)": lambda i, j, n: (0.75 / abs(i - j), 0.375 / abs(i - j)),
+    "a^2 term 3 times too large": _scaled_a2,
+    "first pair dropped": lambda i, j, n: (0.0, 0.0) if {i, j} == {0, 1} else _rotne_prager_pair(i, j, n),
+    "end pair dropped": lambda i, j, n: (0.0, 0.0) if {i, j} == {0, n - 1} else _rotne_prager_pair(i, j, n),
+    "cut off beyond next neighbours": lambda i, j, n: _rotne_prager_pair(i, j, n) if abs(i - j) <= 2 else (0.0, 0.0),
+}
+
+
+@pytest.mark.parametrize("name", WRONG_CHAIN_MODELS)
+def test_wrong_chain_models_leave_the_rotne_prager_band(name):
+    deficits = _deficits(lambda n: _chain_model(n, WRONG_CHAIN_MODELS[name]))
+    print(name, {k: f"{v:+.2%}" for k, v in deficits.items() if not -RP_DEFICIT[1] <= v <= -RP_DEFICIT[0]})
+    assert not _in_band(deficits)
 
 
 def _rp_two_sphere(a, r):
