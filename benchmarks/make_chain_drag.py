@@ -31,7 +31,9 @@ Validation (printed; values of the run of 2026-12-21):
    bounds the doublet's true error at K = 642 (end-on 0.018 % against 0.027 % estimated;
    broadside, K = 2562 moves it by 0.012 % against 0.035 % estimated), plus the spread of
    the two broadside directions (the icosahedral shell is not exactly isotropic; 0.0003 %).
-   Every estimated error is below 0.04 % (0.027-0.035 %).
+   Every estimated error is below 0.04 % (0.027-0.035 %). The blob radius is a free choice:
+   0.4 or 0.6 of the spacing instead of 0.5 moves the K = 642 doublet and N = 4 chain by at
+   most 0.007 % (checked by hand on 2026-12-21, not rerun here).
 
 Rerun from the repository root (about 5 min on one core; 2.3 GB of memory),
 then commit the CSV and the printed output (benchmarks/results_chain_drag_2026-12-21.txt):
