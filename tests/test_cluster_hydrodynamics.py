@@ -7,21 +7,18 @@ References, each computed or cited here, never taken from the engine:
   their line of centres, drag per sphere lambda(alpha) 6 pi mu a with the series below,
   summed with mpmath; touching is alpha -> 0 (0.64514 at alpha = 0.005; alpha = 1 gives
   0.70245, the tabulated 0.702).
-* Goldman, Cox & Brenner (1966), Chem. Eng. Sci. 21, 1151: two touching equal spheres
-  translating perpendicular to their line of centres, 0.716 x 6 pi mu a per sphere
-  (their contact value, quoted from memory; neither recomputed here nor verified against
-  the paper: a search of the stored sources found no page giving it, docs/engine.md).
 * The Rotne-Prager tensor in closed form for two spheres (Rotne & Prager 1969), written out
   by hand below, for the engine's doublet velocities and Brownian statistics.
 * tests/reference/chain_drag.csv: the drag of rigid straight chains of N = 2..8 touching
   spheres, end-on and broadside, computed by the rigid multiblob method (Usabiaga et al.
   2016, CAMCoS 11, 217) in benchmarks/make_chain_drag.py (numpy/scipy only, nothing from
   claysed), converged to 0.03 % (its doublet is Stimson-Jeffery to 0.018 %). Its touching
-  doublet broadside is 0.7245 per sphere, 1.2 % above the 0.716 quoted above, so against
-  it Rotne-Prager is 4.0 % low broadside (docs/engine.md, "Linear chains").
+  doublet broadside, 0.7245 per sphere, is the broadside reference (the 0.716 once quoted
+  from memory for Goldman, Cox & Brenner 1966 was never verified and is 1.2 % lower;
+  docs/engine.md, "Linear chains").
 Rotne-Prager (Kirkwood-Riseman) is a far-field approximation: for a touching doublet it is
-4.6 % below Stimson-Jeffery end-on and 2.9 % below Goldman-Cox-Brenner broadside, so the
-tolerance is 6 % and 5 % (its known error at contact, the worst case).
+4.6 % below Stimson-Jeffery end-on and 4.0 % below the multiblob value broadside, so the
+doublet tolerances are 6 % and 5 % (its error at contact, the worst case).
 """
 
 from __future__ import annotations
@@ -40,6 +37,9 @@ from engine_helpers import killed_and_resumed
 
 MU = constants.WATER_VISCOSITY
 KT = constants.BOLTZMANN * constants.TEMPERATURE
+# drag per sphere / (6 pi mu a) of straight chains of touching spheres (benchmarks/make_chain_drag.py)
+CHAIN_DRAG = pd.read_csv(Path(__file__).parent / "reference" / "chain_drag.csv", comment="#").set_index(
+    ["num_spheres", "orientation"])
 
 
 def stimson_jeffery(alpha: float) -> float:
@@ -74,9 +74,10 @@ def test_touching_doublet_axial_drag_is_stimson_jeffery_within_rotne_prager_erro
     assert axial == pytest.approx(96 / 13 / 6, rel=1e-12)  # the Rotne-Prager value by hand, 1.2308
 
 
-def test_touching_doublet_broadside_drag_is_goldman_cox_brenner_within_rotne_prager_error():
+def test_touching_doublet_broadside_drag_is_the_multiblob_reference_within_rotne_prager_error():
     _, broadside = _drag_ratios()
-    assert broadside == pytest.approx(2 * 0.716, rel=0.05)
+    reference = CHAIN_DRAG.loc[(2, "broadside"), "drag_per_sphere"]  # 0.7245 (benchmarks/make_chain_drag.py)
+    assert broadside == pytest.approx(2 * reference, rel=0.05)
     assert broadside == pytest.approx(96 / 11.5 / 6, rel=1e-12)  # by hand, 1.3913
 
 
@@ -95,10 +96,6 @@ def test_single_sphere_is_stokes_and_the_tensor_rotates_with_the_body():
     assert np.allclose(rot @ tt0 @ rot.T, [[m1[0], m1[1]], [m1[1], m1[2]]], rtol=1e-10, atol=1e-10 * m0[0])
     assert m1[3] == pytest.approx(m0[3], rel=1e-10)
     assert np.allclose(rot @ [m0[4], m0[5]], [m1[4], m1[5]], atol=1e-16)
-
-
-CHAIN_DRAG = pd.read_csv(Path(__file__).parent / "reference" / "chain_drag.csv", comment="#").set_index(
-    ["num_spheres", "orientation"])
 
 
 def _chain_drag(n, a=0.5e-6):
