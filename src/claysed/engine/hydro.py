@@ -308,8 +308,10 @@ def kirkwood_riseman_noise(mxx, mxy, myy, mrr, kT, dt, n1, n2, n3):
 # Cost (docs/engine.md, "Cost"): the per-pair helpers take plain floats only.  A Numba call
 # that receives a record of arrays (Bodies, Rigid, Params) or arrays pays reference-count
 # updates of every array in it, and in the pair loop that was 0.4 us a pair (the sweep
-# cost 12x the pair forces).  So the pairs are first gathered with their geometry into flat
-# arrays (:func:`_lubricated_pairs`), then swept (:func:`_sweep`).
+# cost 12x the pair forces).  So the sweep's per-pair helpers take floats only, and one pass
+# (:func:`_lubricated_sweep`) finds each lubricated pair and applies its dashpot at once (the
+# pairs' geometry reads positions only, never the rates being swept); in Brownian mode the
+# drift and the noise are swept in that same pass.
 
 # Mobility kinds per cluster root in the table of :func:`_mobilities`
 _DEPOSITED, _FREE, _TENSOR = -1.0, 0.0, 1.0
@@ -375,18 +377,31 @@ def _normal(kind, m1, m2, m3, m4, rx, ry, nx, ny):
     return ux * nx + uy * ny + om * arm
 
 
+@numba.njit(cache=True, inline="always")
+def _dashpot(uxi, uyi, omi, uxj, uyj, omj, nx, ny, rix, riy, rjx, rjy, m, keep, extra):
+    """(w, f) of one pair dashpot: the relative normal velocity w of the pair's centres
+    (clusters at rates (uxi, uyi, omi), (uxj, uyj, omj), lever arms ri, rj from their drag
+    centres) and the force f along n on j (-f on i) that makes it keep w + m extra."""
+    vix, viy = uxi - omi * riy, uyi + omi * rix
+    vjx, vjy = uxj - omj * rjy, uyj + omj * rjx
+    w = nx * (vjx - vix) + ny * (vjy - viy)
+    return w, -(1.0 - keep) * w / m + extra
+
+
 @numba.njit(cache=True)
-def _lubricated_pairs(b, x, y, r, nl, p):
-    """The listed pairs of two clusters, not both deposited, with inner_gap <= gap < cutoff
-    and beta > 1, in list order: (count, clusters[k] = (c_i, c_j), geo[k] = (n_x, n_y, lever
-    arms of i and j from their drag centres, summed normal mobility m, beta, d(1/beta)/dgap,
-    centre distance), mobility table of :func:`_mobilities`).  nl.gap must hold the gaps at
+def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, eth):
+    """One Gauss-Seidel sweep of pair dashpots, in list order, over the listed pairs of two
+    clusters, not both deposited, with inner_gap <= gap < cutoff and beta > 1: pair k's
+    relative normal velocity w of the rates (ux, uy, om) becomes w / beta through an equal
+    and opposite force along its line of centres, each cluster moved by its own mobility
+    (``mob``: :func:`_mobilities`).  With ``kicks`` (displacements over a step), plus the
+    divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) times m, and the noise
+    (ex, ey, eth) swept in the same pass with 1/sqrt(beta).  nl.gap must hold the gaps at
     (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
-    skipped): a pair whose gap there is beyond the cutoff is passed over unread."""
-    mob = _mobilities(b, r)
+    skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
+    the largest |w| |d(1/beta)/dgap| before correction (1/s)."""
     start, idx, label, radius, cx, cy, gaps = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap
-    clusters, geo = np.empty((idx.size, 2), np.int64), np.empty((idx.size, 10))
-    count = 0
+    largest = 0.0
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
             if gaps[t] >= p.cutoff:
@@ -405,43 +420,30 @@ def _lubricated_pairs(b, x, y, r, nl, p):
             if beta == 1.0:
                 continue
             nx, ny = dx / dist, dy / dist
+            ki, i1, i2, i3, i4 = mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4]
+            kj, j1, j2, j3, j4 = mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4]
             rix, riy, rjx, rjy = x[i] - cx[ci], y[i] - cy[ci], x[j] - cx[cj], y[j] - cy[cj]
-            m = (_normal(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], rix, riy, nx, ny)
-                 + _normal(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], rjx, rjy, nx, ny))
+            m = _normal(ki, i1, i2, i3, i4, rix, riy, nx, ny) + _normal(kj, j1, j2, j3, j4, rjx, rjy, nx, ny)
             if m == 0.0:
                 continue
-            clusters[count, 0], clusters[count, 1] = ci, cj
-            geo[count, 0], geo[count, 1], geo[count, 2], geo[count, 3] = nx, ny, rix, riy
-            geo[count, 4], geo[count, 5], geo[count, 6] = rjx, rjy, m
-            geo[count, 7], geo[count, 8], geo[count, 9] = beta, slope, dist
-            count += 1
-    return count, clusters, geo, mob
-
-
-@numba.njit(cache=True)
-def _sweep(count, clusters, geo, mob, keep, extra, ux, uy, om):
-    """One Gauss-Seidel sweep of pair dashpots over the gathered pairs, in order: pair k's
-    relative normal velocity w (of cluster rates ux, uy, om) becomes keep[k] w + m extra[k]
-    through an equal and opposite force along its line of centres, each cluster moved by
-    its own mobility.  Returns the largest |w| |d(1/beta)/dgap| before correction (1/s)."""
-    largest = 0.0
-    for k in range(count):
-        ci, cj = clusters[k, 0], clusters[k, 1]
-        nx, ny, rix, riy, rjx, rjy, m = geo[k, 0], geo[k, 1], geo[k, 2], geo[k, 3], geo[k, 4], geo[k, 5], geo[k, 6]
-        vix, viy = ux[ci] - om[ci] * riy, uy[ci] + om[ci] * rix
-        vjx, vjy = ux[cj] - om[cj] * rjy, uy[cj] + om[cj] * rjx
-        w = nx * (vjx - vix) + ny * (vjy - viy)
-        largest = max(largest, abs(w) * abs(geo[k, 8]))
-        f = -(1.0 - keep[k]) * w / m + extra[k]
-        fx, fy = f * nx, f * ny
-        vx, vy, wz = _times(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], fx, fy, rjx * fy - rjy * fx)
-        ux[cj] += vx
-        uy[cj] += vy
-        om[cj] += wz
-        vx, vy, wz = _times(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], -fx, -fy, rix * -fy - riy * -fx)
-        ux[ci] += vx
-        uy[ci] += vy
-        om[ci] += wz
+            extra = kT_dt * (slope + (1.0 / beta - 1.0) / dist) if kicks else 0.0
+            w, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m,
+                            1.0 / beta, extra)
+            largest = max(largest, abs(w) * abs(slope))
+            fx, fy = f * nx, f * ny
+            vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
+            ux[cj], uy[cj], om[cj] = ux[cj] + vx, uy[cj] + vy, om[cj] + wz
+            vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
+            ux[ci], uy[ci], om[ci] = ux[ci] + vx, uy[ci] + vy, om[ci] + wz
+            if not kicks:
+                continue
+            w, f = _dashpot(ex[ci], ey[ci], eth[ci], ex[cj], ey[cj], eth[cj], nx, ny, rix, riy, rjx, rjy, m,
+                            1.0 / math.sqrt(beta), 0.0)
+            fx, fy = f * nx, f * ny
+            vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
+            ex[cj], ey[cj], eth[cj] = ex[cj] + vx, ey[cj] + vy, eth[cj] + wz
+            vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
+            ex[ci], ey[ci], eth[ci] = ex[ci] + vx, ey[ci] + vy, eth[ci] + wz
     return largest
 
 
@@ -468,9 +470,7 @@ def lubricate(b, x, y, r, nl, p, singletons):
     own dashpot): the part of a lubricated pair's relaxation rate that comes from beta's
     change with the gap (:func:`lubricated_rate` has the rest)."""
     ux, uy, om = _rates(b, r, 1.0, singletons)
-    count, clusters, geo, mob = _lubricated_pairs(b, x, y, r, nl, p)
-    keep = 1.0 / geo[:count, 7]
-    largest = _sweep(count, clusters, geo, mob, keep, np.zeros(count), ux, uy, om)
+    largest = _lubricated_sweep(b, x, y, r, nl, p, _mobilities(b, r), False, 0.0, ux, uy, om, ux, uy, om)
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
         if label[c] == c and mobile[c]:
@@ -495,11 +495,7 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
     for c in range(n):
         if label[c] == c and mobile[c]:
             ex[c], ey[c], eth[c] = sx[c] - dx[c], sy[c] - dy[c], turn[c] - dth[c]
-    count, clusters, geo, mob = _lubricated_pairs(b, b.x, b.y, r, nl, p)
-    beta = geo[:count, 7]
-    divergence = p.kT * dt * (geo[:count, 8] + (1.0 / beta - 1.0) / geo[:count, 9])
-    _sweep(count, clusters, geo, mob, 1.0 / beta, divergence, dx, dy, dth)
-    _sweep(count, clusters, geo, mob, 1.0 / np.sqrt(beta), np.zeros(count), ex, ey, eth)
+    _lubricated_sweep(b, b.x, b.y, r, nl, p, _mobilities(b, r), True, p.kT * dt, dx, dy, dth, ex, ey, eth)
     for c in range(n):
         if label[c] == c and mobile[c]:
             sx[c], sy[c] = dx[c] + ex[c], dy[c] + ey[c]
