@@ -52,10 +52,12 @@ import sys
 import time
 from pathlib import Path
 
-import mpmath as mp
 import numpy as np
 import scipy.linalg
 from scipy.spatial import cKDTree
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from stimson_jeffery import stimson_jeffery  # noqa: E402  (the series, shared with the tests)
 
 OUT = Path(__file__).resolve().parents[1] / "tests" / "reference" / "chain_drag.csv"
 LEVELS = (0, 1, 2, 3)  # icosahedron subdivisions: K = 12, 42, 162, 642 blobs per sphere
@@ -127,20 +129,6 @@ def drag(centres, level, shell):
         rhs[k::3, k] = 1.0
     lam = scipy.linalg.cho_solve(factor, rhs, overwrite_b=True, check_finite=False)
     return np.array([lam[k::3, k].sum() for k in range(3)]) / (6 * np.pi)
-
-
-def stimson_jeffery(alpha):
-    """Drag per sphere over 6 pi mu a of two equal spheres along their line of centres,
-    centres 2 a cosh(alpha) apart (Stimson & Jeffery 1926, Eq. 36), summed with mpmath."""
-    mp.mp.dps = 30
-    alpha = mp.mpf(alpha)
-
-    def term(n):
-        num = 4 * mp.sinh((n + 0.5) * alpha) ** 2 - (2 * n + 1) ** 2 * mp.sinh(alpha) ** 2
-        den = 2 * mp.sinh((2 * n + 1) * alpha) + (2 * n + 1) * mp.sinh(2 * alpha)
-        return n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (1 - num / den)
-
-    return float(4 / mp.mpf(3) * mp.sinh(alpha) * mp.nsum(term, [1, mp.inf]))
 
 
 def chain(n, spacing=2.0):

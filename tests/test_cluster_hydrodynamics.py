@@ -26,7 +26,6 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import mpmath as mp
 import numpy as np
 import pandas as pd
 import pytest
@@ -34,6 +33,7 @@ import pytest
 from claysed import constants
 from claysed.engine import hydro, load_config, simulate
 from engine_helpers import killed_and_resumed
+from stimson_jeffery import stimson_jeffery
 
 MU = constants.WATER_VISCOSITY
 KT = constants.BOLTZMANN * constants.TEMPERATURE
@@ -42,18 +42,6 @@ CHAIN_DRAG = pd.read_csv(Path(__file__).parent / "reference" / "chain_drag.csv",
     ["num_spheres", "orientation"])
 
 
-def stimson_jeffery(alpha: float) -> float:
-    """Drag per sphere over 6 pi mu a of two equal spheres moving along their line of
-    centres, centres 2 a cosh(alpha) apart (Stimson & Jeffery 1926, Eq. 36)."""
-    mp.mp.dps = 30
-    alpha = mp.mpf(alpha)
-
-    def term(n):
-        num = 4 * mp.sinh((n + 0.5) * alpha) ** 2 - (2 * n + 1) ** 2 * mp.sinh(alpha) ** 2
-        den = 2 * mp.sinh((2 * n + 1) * alpha) + (2 * n + 1) * mp.sinh(2 * alpha)
-        return n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (1 - num / den)
-
-    return float(4 / mp.mpf(3) * mp.sinh(alpha) * mp.nsum(term, [1, mp.inf]))
 
 
 def test_stimson_jeffery_series_gives_its_tabulated_values():
