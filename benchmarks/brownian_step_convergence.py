@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/brownian_step_convergence.py                 # 1 mM, 10 mM, 1 M; 2 s; 4 seeds
     .venv/bin/python benchmarks/brownian_step_convergence.py --strengths 0.01 --duration 1 --seeds 2
+    .venv/bin/python benchmarks/brownian_step_convergence.py --inner-gap 1e-7 --seeds 8 --jobs 2
 
 The paper run with Brownian motion (700 particles of 0.05-1 um, 50 mV, gravity, the
 default config with ``physics.brownian: true``; the inner gap chosen automatically for each
@@ -23,6 +24,13 @@ seeds +- its standard error (sample s.d. / sqrt(seeds)), all at the final time:
   <= 115 nm), unlike the engine's clusters, whose trap bonds hold the pairs that have not
   yet left the zone [h_a, h_out], and h_out = 1.25 h_q grows with dt.
 
+With ``--inner-gap H`` every run uses the same inner gap ``numerics.brownian_inner_gap = H``
+(m) instead of the automatic one, so the engine's clusters have the same definition at every
+step and the columns test the convergence of the method at fixed h_q, the limit in which it
+is exact (docs/engine.md, "When this is exact"). H must be at least the automatic gap of the
+longest step, or the run is refused.  ``--jobs 2`` runs two seeds at a time (CPU time per run
+is still printed).
+
 Then a line per (ionic strength, dt > 1e-5 s) with each statistic's difference from
 dt = 1e-5 s in units of the combined standard error (sqrt(se1^2 + se2^2); the seeds are
 shared, so this ignores their correlation and overstates the error of a difference).
@@ -34,6 +42,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
@@ -63,11 +72,15 @@ def _statistics(traj) -> dict[str, float]:
             "near150": near.mean()}
 
 
-def run(strength: float, dt: float, seed: int, duration: float) -> tuple[dict[str, float], float, float]:
+def run(strength: float, dt: float, seed: int, duration: float,
+        inner_gap: float | None = None) -> tuple[dict[str, float], float, float]:
     from claysed.engine import load_config, simulate
 
+    numerics = {"brownian_time_step": dt, "duration": duration, "frame_interval": duration}
+    if inner_gap is not None:
+        numerics["brownian_inner_gap"] = inner_gap
     cfg = load_config({"seed": seed, "physics": {"brownian": True, "ionic_strength": strength},
-                       "numerics": {"brownian_time_step": dt, "duration": duration, "frame_interval": duration}})
+                       "numerics": numerics})
     cpu = time.process_time()
     traj = simulate(cfg, progress=False)
     return _statistics(traj), time.process_time() - cpu, traj.inner_gap
@@ -79,18 +92,25 @@ def main() -> None:
     parser.add_argument("--steps", type=float, nargs="+", default=list(STEPS))
     parser.add_argument("--seeds", type=int, default=4)
     parser.add_argument("--duration", type=float, default=2.0, help="physical time of each run [s]")
+    parser.add_argument("--inner-gap", type=float, default=None,
+                        help="fixed numerics.brownian_inner_gap for every run [m] (default: automatic per step)")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at a time (processes)")
     args = parser.parse_args()
     run(0.001, 1e-5, 1, 1e-4)  # compile
-    print(f"700 particles, 50 mV, {args.duration:g} s, seeds 1..{args.seeds}; mean +- standard error over seeds")
+    gap = "automatic inner gap" if args.inner_gap is None else f"inner gap fixed at {args.inner_gap * 1e9:g} nm"
+    print(f"700 particles, 50 mV, {args.duration:g} s, seeds 1..{args.seeds}, {gap}; "
+          "mean +- standard error over seeds")
     print(f"{'I (M)':>6} {'dt (s)':>7} {'h_q nm':>6} " + " ".join(f"{n:>17}" for n in NAMES) + "  CPU s/run  load")
     table = {}
     for strength in args.strengths:
         for dt in args.steps:
             load, rows, cpus = os.getloadavg()[0], [], []
-            for seed in range(1, args.seeds + 1):
-                stats, cpu, h_q = run(strength, dt, seed, args.duration)
-                rows.append([stats[n] for n in NAMES])
-                cpus.append(cpu)
+            seeds = range(1, args.seeds + 1)
+            with ProcessPoolExecutor(args.jobs) as pool:
+                done = pool.map(run, *zip(*[(strength, dt, seed, args.duration, args.inner_gap) for seed in seeds]))
+                for stats, cpu, h_q in done:
+                    rows.append([stats[n] for n in NAMES])
+                    cpus.append(cpu)
             a = np.array(rows)
             mean, se = a.mean(axis=0), a.std(axis=0, ddof=1) / np.sqrt(len(rows))
             table[strength, dt] = mean, se
