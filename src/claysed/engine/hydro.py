@@ -186,23 +186,35 @@ def begin(w, p):
     for r in (w.rig, w.rig_p):
         r.hon[0] = p.cluster_hydro
         r.hsig[:, 0] = -1
+        r.hlabel[:] = -1
 
 
 @numba.njit(cache=True)
-def _members(label):
+def _members(label, r):
     """Members grouped by cluster label: (order, first) with the members of cluster c at
-    order[first[c]:first[c + 1]], in increasing index."""
-    n = label.size
-    first = np.zeros(n + 1, np.int64)
+    order[first[c]:first[c + 1]], in increasing index.  Kept in r (horder, hfirst) and
+    regrouped only when the labels differ from those they were grouped for (r.hlabel):
+    the labels change on bonds and splits, not on most steps."""
+    n, order, first, kept = label.size, r.horder, r.hfirst, r.hlabel
+    same = True
+    for i in range(n):
+        if label[i] != kept[i]:
+            same = False
+            break
+    if same:
+        return order, first
+    first[:] = 0
     for i in range(n):
         first[label[i] + 1] += 1
     for c in range(n):
         first[c + 1] += first[c]
-    fill = first[:-1].copy()
-    order = np.empty(n, np.int64)
-    for i in range(n):
-        order[fill[label[i]]] = i
-        fill[label[i]] += 1
+    for i in range(n):  # first[c] is the fill pointer of c; afterwards it is the end of c
+        order[first[label[i]]] = i
+        first[label[i]] += 1
+    for c in range(n, 0, -1):
+        first[c] = first[c - 1]
+    first[0] = 0
+    kept[:] = label
     return order, first
 
 
@@ -245,7 +257,7 @@ def kirkwood_riseman_geometry(b, x, y, r):
     the members' contact-point mobility bounds from that tensor."""
     label, mobile, zeta, radius = b.label, b.mobile, b.zeta, b.radius  # (out of the records once:
     hsig, hbody, hlab, href, cx, cy, mobility = r.hsig, r.hbody, r.hlab, r.href, r.cx, r.cy, r.mobility  # ARCHITECTURE.md)
-    order, first = _members(label)
+    order, first = _members(label, r)
     for c in range(x.size):
         count = first[c + 1] - first[c]
         if label[c] != c or count < 2 or not mobile[c]:
@@ -341,19 +353,21 @@ def beta_and_slope(gap, r1, r2, cutoff):
 
 @numba.njit(cache=True)
 def _mobilities(b, r):
-    """Per cluster root c, a row (kind, a, b, c, d): _DEPOSITED; _FREE with (czeta, 0, czeta,
-    cxi); _TENSOR with its Kirkwood-Riseman tensor (Mxx, Mxy, Myy, Mrr) in the lab frame."""
+    """Per cluster root c, a row (kind, a, b, c, d) of r.hmob (returned): _DEPOSITED (zeros);
+    _FREE with (czeta, 0, czeta, cxi); _TENSOR with its Kirkwood-Riseman tensor (Mxx, Mxy,
+    Myy, Mrr) in the lab frame.  Rows of particles that are not roots are left as they are:
+    the sweep reads roots only."""
     n, label, mobile, hon, hsig, hlab, czeta, cxi = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab, r.czeta, r.cxi
-    mob = np.zeros((n, 5))
+    mob = r.hmob
     for c in range(n):
         if label[c] != c:
             continue
         if not mobile[c]:
-            mob[c, 0] = _DEPOSITED
+            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _DEPOSITED, 0.0, 0.0, 0.0, 0.0
         elif hon and hsig[c, 0] >= 2:
             mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _TENSOR, hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3]
         else:
-            mob[c, 0], mob[c, 1], mob[c, 3], mob[c, 4] = _FREE, czeta[c], czeta[c], cxi[c]
+            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _FREE, czeta[c], 0.0, czeta[c], cxi[c]
     return mob
 
 
@@ -449,15 +463,24 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
 
 @numba.njit(cache=True)
 def _rates(b, r, scale, singletons):
-    """Per cluster root: (vx, vy, omega) times ``scale`` from the effective-force rates."""
+    """Per cluster root: (vx, vy, omega) times ``scale`` from the effective-force rates (zero
+    when deposited), in rows 0-2 of r.hrate (returned); rows 3-5 (the noise) are zeroed at
+    the roots.  Entries of particles that are not roots are left as they are: the sweep
+    reads roots only."""
     n, label, mobile, cfx, cfy, ctq, czeta, cxi = b.x.size, b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
-    ux, uy, om = np.zeros(n), np.zeros(n), np.zeros(n)
+    rate = r.hrate
+    ux, uy, om, ex, ey, eth = rate[0], rate[1], rate[2], rate[3], rate[4], rate[5]
     for c in range(n):
-        if label[c] == c and mobile[c]:
+        if label[c] != c:
+            continue
+        ex[c], ey[c], eth[c] = 0.0, 0.0, 0.0
+        if mobile[c]:
             ux[c] = cfx[c] / czeta[c] * scale
             uy[c] = cfy[c] / czeta[c] * scale
             om[c] = 0.0 if singletons else ctq[c] / cxi[c] * scale
-    return ux, uy, om
+        else:
+            ux[c], uy[c], om[c] = 0.0, 0.0, 0.0
+    return ux, uy, om, ex, ey, eth
 
 
 @numba.njit(cache=True)
@@ -469,7 +492,7 @@ def lubricate(b, x, y, r, nl, p, singletons):
     |w| |d(1/beta)/dgap| over the pairs (w the pair's relative normal velocity before its
     own dashpot): the part of a lubricated pair's relaxation rate that comes from beta's
     change with the gap (:func:`lubricated_rate` has the rest)."""
-    ux, uy, om = _rates(b, r, 1.0, singletons)
+    ux, uy, om, _, _, _ = _rates(b, r, 1.0, singletons)
     largest = _lubricated_sweep(b, x, y, r, nl, p, _mobilities(b, r), False, 0.0, ux, uy, om, ux, uy, om)
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
@@ -489,9 +512,8 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
     kT dt (m_i + m_j) [d(1/beta)/dr + (1/beta - 1)/r] along the line of centres (the
     divergence of the pair's relative mobility in a plane)."""
     r, q = w.rig, w.rig_p
-    dx, dy, dth = _rates(b, r, dt, singletons)
+    dx, dy, dth, ex, ey, eth = _rates(b, r, dt, singletons)
     n, label, mobile, sx, sy, turn = b.x.size, b.label, b.mobile, q.cfx, q.cfy, q.ctq
-    ex, ey, eth = np.zeros(n), np.zeros(n), np.zeros(n)
     for c in range(n):
         if label[c] == c and mobile[c]:
             ex[c], ey[c], eth[c] = sx[c] - dx[c], sy[c] - dy[c], turn[c] - dth[c]

@@ -101,12 +101,23 @@ class Rigid(NamedTuple):
     href: np.ndarray  # int64[n], the reference member that carries the orientation
     hbody: np.ndarray  # float64[n, 8], Mxx, Mxy, Myy, Mrr, centre of mobility and reference member from the label member, stored frame
     hlab: np.ndarray  # float64[n, 4], Mxx, Mxy, Myy (m/(N s)), Mrr (1/(N m s)) in the lab frame now
+    # members grouped by cluster (hydro._members), kept while the labels stay hlabel:
+    hlabel: np.ndarray  # int64[n], the labels they were grouped for (-1: none yet)
+    horder: np.ndarray  # int64[n], members of cluster c at horder[hfirst[c]:hfirst[c + 1]]
+    hfirst: np.ndarray  # int64[n + 1]
+    # lubrication's scratch (hydro.lubricate, hydro.lubricate_kicks), per cluster at its label:
+    hmob: np.ndarray  # float64[n, 5], each cluster's mobility row (hydro._mobilities)
+    hrate: np.ndarray  # float64[6, n], rates or drift (3 rows) and noise (3 rows) being swept
+
+
+_PLAIN = 12  # the float64[n] fields at the head of Rigid
 
 
 def new_rigid(n: int) -> Rigid:
-    plain = [np.empty(n) for _ in range(len(Rigid._fields) - 5)]
+    plain = [np.empty(n) for _ in range(_PLAIN)]
     return Rigid(*plain, np.zeros(1, np.bool_), np.full((n, 3), -1, np.int64), np.zeros(n, np.int64),
-                 np.zeros((n, 8)), np.zeros((n, 4)))
+                 np.zeros((n, 8)), np.zeros((n, 4)), np.full(n, -1, np.int64), np.zeros(n, np.int64),
+                 np.zeros(n + 1, np.int64), np.zeros((n, 5)), np.zeros((6, n)))
 
 
 # counters (int64 array) accumulated by the integrators
