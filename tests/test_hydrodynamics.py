@@ -67,3 +67,26 @@ def test_engine_beta_slope_is_the_derivative_of_the_tapered_factor(r1, r2):
         expected = float(mp.diff(inverse_beta, mp.mpf(gap)))
         assert slope == pytest.approx(expected, rel=1e-9, abs=1e-3), gap
     assert beta_and_slope(-1e-9, r1, r2, cutoff)[1] == 0.0  # below the floor beta is constant
+
+
+def test_member_grouping_is_kept_only_while_the_labels_stay():
+    """engine.hydro._members groups the members of each cluster (increasing index) and keeps
+    the grouping in the Rigid record while the labels are unchanged: compared with a plain
+    Python grouping for a sequence of label arrays, each changed in one place or reused."""
+    import numpy as np
+
+    from claysed.engine.hydro import _members
+    from claysed.engine.state import new_rigid
+
+    rng = np.random.default_rng(3)
+    n = 40
+    r = new_rigid(n)
+    label = np.arange(n, dtype=np.int64)
+    for trial in range(30):
+        if trial % 3:  # merge one cluster into another (roots are the smallest member here)
+            a, b = sorted(rng.choice(np.unique(label), 2, replace=False))
+            label[label == b] = a
+        order, first = _members(label, r)
+        for c in range(n):
+            assert list(order[first[c]:first[c + 1]]) == [i for i in range(n) if label[i] == c]
+        assert first[n] == n

@@ -467,7 +467,8 @@ def test_preset_outputs_stay_in_their_own_directory(path, tmp_path):
     if path.stem == "large":  # the simulate job asks for the preset's resources.simulate
         job = proc.stdout[proc.stdout.index("rule simulate:"):]
         job = job[:job.find("\nrule ", 1)]
-        assert re.search(r"resources: .*runtime=600, mem_mb=3000", job), job
+        asked = yaml.safe_load(path.read_text())["resources"]["simulate"]
+        assert re.search(rf"resources: .*runtime={asked['runtime']}, mem_mb={asked['mem_mb']}", job), job
 
 
 def test_discussion_names_the_models_that_reproduce_each_claim(claims):
