@@ -3,13 +3,16 @@
 #   snakemake --cores 2 --configfile config/presets/large.yaml            -> results/presets/large/
 #   snakemake --workflow-profile workflow/profiles/slurm --configfile config/presets/large.yaml
 # The box follows from the area fraction (0.1): 100,000 particles of 0.05-1 um fill about
-# 370 x 740 um.  Why one condition: 1 mM / 50 mV is
-# the study's point Brownian mode accepts at the validated step 1e-5 s (inner gap 71 nm).
-# What one job asks for (resources.simulate), from benchmarks/scale.py (2026-12-15, under
-# load 5 on 2 cores): 250 ns of CPU per particle-step at N = 1e5, so 7 s = 700,000 steps
-# is ~290 CPU-min on one thread; 2 threads speed up only the pair loop (docs/engine.md,
-# "Scale").  Memory: ~430-590 B per particle besides the frames, plus 71 stored frames of
-# 25 B per particle (178 MB) and the netCDF write: mem_mb 3000 leaves a margin.
+# 370 x 740 um.  The step is 1e-4 s with the inner gap fixed at 100 nm: at a fixed inner
+# gap the aggregation statistics at 1e-4 s equal those at 1e-5 s within 2.7 standard errors
+# at 1 mM, 10 mM and 1 M (docs/engine.md, "Convergence with the step", "At a fixed inner
+# gap"; benchmarks/brownian_step_convergence.py --inner-gap 1e-7).  The inner gap is a
+# parameter of the model: compare this run with others at the same 100 nm.
+# What one job asks for (resources.simulate), from benchmarks/large_run.py (2026-12-21,
+# a 2-core AMD EPYC VM, idle): the whole 7 s run takes about 25 min of wall time on 2
+# threads (docs/engine.md, "Scale"); runtime 90 leaves a margin for a slower machine.
+# Memory: under 1 kB per particle besides the frames, plus 71 stored frames of 25 B per
+# particle (178 MB) and the netCDF write: mem_mb 3000 leaves a margin.
 preset: large
 preset_note: >-
   Brownian motion on (as the brownian preset), 100,000 particles at 1 mM / 50 mV, one seed:
@@ -25,11 +28,11 @@ simulation:
     num_particles: 100000
   numerics:
     duration: 7.0
-    brownian_time_step: 1.0e-5
-    brownian_inner_gap: null
-    # a larger skin than the default 0.2 um: the smallest particles move ~14 nm per step,
-    # and the list is rebuilt when any particle has moved half the skin
-    neighbour_skin: 6.0e-7
+    brownian_time_step: 1.0e-4
+    brownian_inner_gap: 1.0e-7
+    # a larger skin than the default 0.2 um: the smallest particles move ~40 nm per step,
+    # and the list is rebuilt when any particle has moved half the skin (every ~14 steps)
+    neighbour_skin: 1.2e-6
 
 sweeps:
   mode: paper
@@ -50,7 +53,7 @@ resources:
   simulate:
     threads: 2
     mem_mb: 3000
-    runtime: 600
+    runtime: 90
 
 figures:
   figure5:
