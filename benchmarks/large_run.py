@@ -14,8 +14,8 @@ streamed to a netCDF file in a temporary directory (removed afterwards), and pri
   run first), per particle (the one frame a streamed run holds is part of it);
 * the run's counters and the load (1-minute average) before and after.
 
-``--dt``, ``--inner-gap`` (m, or ``null`` for the automatic gap) and ``--duration`` override
-the preset's numerics.  Progress lines go to stderr.  Never asserts.
+``--dt``, ``--inner-gap`` (m, or ``null`` for the automatic gap), ``--duration`` and
+``--particles`` override the preset's.  Progress lines go to stderr.  Never asserts.
 """
 
 from __future__ import annotations
@@ -60,6 +60,7 @@ def main() -> None:
     parser.add_argument("--dt", type=float, default=None, help="numerics.brownian_time_step [s]")
     parser.add_argument("--inner-gap", default=None, help="numerics.brownian_inner_gap [m] or null")
     parser.add_argument("--duration", type=float, default=None, help="numerics.duration [s]")
+    parser.add_argument("--particles", type=int, default=None, help="particles.num_particles")
     args = parser.parse_args()
     logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(message)s")
 
@@ -74,6 +75,8 @@ def main() -> None:
     if args.duration is not None:
         numerics["duration"] = args.duration
         numerics["frame_interval"] = min(numerics.get("frame_interval", 0.1), args.duration)
+    if args.particles is not None:
+        run.setdefault("particles", {})["num_particles"] = args.particles
     config = load_config(run)
     n = config.particles.num_particles
     with tempfile.TemporaryDirectory() as tmp:  # compile (and load netCDF4) first
