@@ -394,3 +394,34 @@ def test_secondary_minimum_escape_time_matches_the_first_passage_quadrature(tmp_
     print(f"escape: engine {times.mean() * 1e3:.3f} ms, quadrature {t_ref * 1e3:.3f} ms, sem {sem * 1e3:.3f} ms")
     # frames every 4 us bias the first passage late by at most a frame
     assert abs(times.mean() - t_ref) < 4 * sem + frame, (times.mean(), t_ref, sem)
+
+
+def test_bounded_pair_caches_change_no_bit():
+    # the per-pair caches of Brownian mode (capture probabilities, wells) are emptied when
+    # they exceed Params.pair_cache; their values are pure functions of the pair, so a run
+    # with a cap of 8 entries, emptied many times, has the bits of one that keeps them all
+    from claysed.engine import brownian, state as engine_state
+    from claysed.engine.initial import make_initial_state
+
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 0.01},  # wells and trap bonds
+                       "particles": {"num_particles": 300}, "numerics": {"duration": 0.05, "frame_interval": 0.05}})
+    initial = make_initial_state(cfg)
+    n = initial.radius.size
+    results = []
+    for cap in (0, 8):
+        x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
+        p, b, w, _ = run._setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
+                                np.full(n, np.nan))
+        p = p._replace(pair_cache=cap)
+        counters, fault = np.zeros(engine_state.NUM_COUNTERS, np.int64), np.zeros(5)
+        status, _ = brownian.advance(b, p, w, 0.0, 0.05, 10**9, counters, fault, run.force_chunks(n, 1))
+        assert status == 0
+        results.append((b, w, counters))
+    (b0, w0, c0), (b1, w1, c1) = results
+    assert len(w0.traps.wells) > 32 and c0[engine_state.COUNTER_NAMES.index("trap_bonds")] > 0
+    assert len(w1.traps.wells) <= 8 and len(w1.splitting) <= 8  # emptied
+    assert np.array_equal(c0, c1)
+    for name in ("x", "y", "label", "mobile", "bond_time"):
+        assert np.array_equal(getattr(b0, name), getattr(b1, name), equal_nan=True), name
+    for name in ("core", "i", "j", "release", "fate", "count"):
+        assert np.array_equal(getattr(w0.traps, name), getattr(w1.traps, name)), name

@@ -427,6 +427,9 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     nl = neighbour_list(b, p, w.traps.core, 0)
     counters[C_REBUILDS] += 1
     steps = 0
+    # the per-pair caches grow with every new pair that reaches the inner gap (~35 a step
+    # at N = 1e5, dt = 1e-4 s): bounded, they stay a few hundred bytes per particle
+    cache_max = p.pair_cache if p.pair_cache > 0 else max(2 * b.x.size, 65536)
     while True:
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
@@ -458,6 +461,9 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if status == OK and w.traps.count[0] > 0:
             status, broken = release_traps(b, p, w, t, counters, fault)
             captured = captured or broken
+        if len(w.splitting) > cache_max or len(w.traps.wells) > cache_max:
+            w.splitting.clear()  # (recomputed on the pairs' next decisions, with the same bits)
+            w.traps.wells.clear()
         if status != OK:
             return status, t
         if captured:
