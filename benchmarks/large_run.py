@@ -10,8 +10,9 @@ config/presets/large.yaml`` gives the simulate rule) with ``--threads`` threads,
 streamed to a netCDF file in a temporary directory (removed afterwards), and prints:
 
 * wall time and CPU (process) time of the run, steps, wall and CPU ns per particle-step;
-* the peak resident set size of the process minus its RSS after compiling (a 50-particle
-  run first), per particle (the one frame a streamed run holds is part of it);
+* the peak resident set size of the process minus its RSS after compiling (a run of 2,100
+  particles on the same threads first; 50 on one thread), per particle (the one frame a
+  streamed run holds is part of it);
 * the run's counters and the load (1-minute average) before and after.
 
 ``--dt``, ``--inner-gap`` (m, or ``null`` for the automatic gap), ``--duration`` and
@@ -79,10 +80,17 @@ def main() -> None:
         run.setdefault("particles", {})["num_particles"] = args.particles
     config = load_config(run)
     n = config.particles.num_particles
-    with tempfile.TemporaryDirectory() as tmp:  # compile (and load netCDF4) first
-        small = dict(run, particles=dict(run.get("particles", {}), num_particles=50),
-                     numerics=dict(numerics, duration=1e-4, frame_interval=1e-4))
-        simulate(load_config(small), progress=False, output=os.path.join(tmp, "small.nc"))
+    from claysed.engine.run import PARALLEL_MIN_PARTICLES
+
+    # compile (and load netCDF4) first, the threaded kernels too: a run above the serial
+    # threshold on the same threads (with an empty Numba cache, compiling them inside the
+    # measured run would put LLVM's memory into its peak)
+    warm = PARALLEL_MIN_PARTICLES + 100 if args.threads > 1 else 50
+    dt = config.numerics.brownian_time_step
+    with tempfile.TemporaryDirectory() as tmp:
+        small = dict(run, particles=dict(run.get("particles", {}), num_particles=warm),
+                     numerics=dict(numerics, duration=5 * dt, frame_interval=5 * dt))
+        simulate(load_config(small), progress=False, threads=args.threads, output=os.path.join(tmp, "small.nc"))
     baseline = _rss_kib()
     print(f"{args.preset.name}: {n} particles, {config.numerics.duration:g} s, dt = "
           f"{config.numerics.brownian_time_step:g} s, inner gap {numerics.get('brownian_inner_gap')}, "

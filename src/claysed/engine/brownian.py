@@ -427,9 +427,11 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     nl = neighbour_list(b, p, w.traps.core, 0)
     counters[C_REBUILDS] += 1
     steps = 0
-    # the per-pair caches grow with every new pair that reaches the inner gap (~35 a step
-    # at N = 1e5, dt = 1e-4 s): bounded, they stay a few hundred bytes per particle
-    cache_max = p.pair_cache if p.pair_cache > 0 else max(2 * b.x.size, 65536)
+    # the per-pair caches grow with every new pair that reaches the inner gap (~6 pairs per
+    # particle in 3.5 s of the large preset, ~125 B each): bounded at 8 per particle, they
+    # stay under ~1 kB per particle.  A cap of 2 per particle cost 10 % more time there:
+    # emptied too often, the pairs still meeting are computed again (docs/engine.md, "Scale")
+    cache_max = p.pair_cache if p.pair_cache > 0 else max(8 * b.x.size, 65536)
     while True:
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t

@@ -62,7 +62,7 @@ class Params(NamedTuple):
     lubrication: bool = False  # Honig lubrication along lines of centres (claysed.engine.hydro)
     cluster_hydro: bool = False  # Kirkwood-Riseman mobility of rigid clusters (claysed.engine.hydro)
     # Brownian mode: entries each per-pair cache (Work.splitting, Traps.wells) may hold
-    # before both are emptied (0: max(2 N, 65536)); the cached values are pure functions of
+    # before both are emptied (0: max(8 N, 65536)); the cached values are pure functions of
     # the pair, so this changes memory and time, never a result (claysed.engine.brownian.advance)
     pair_cache: int = 0
 
