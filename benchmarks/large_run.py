@@ -16,7 +16,8 @@ streamed to a netCDF file in a temporary directory (removed afterwards), and pri
 * the run's counters and the load (1-minute average) before and after.
 
 ``--dt``, ``--inner-gap`` (m, or ``null`` for the automatic gap), ``--duration`` and
-``--particles`` override the preset's.  Progress lines go to stderr.  Never asserts.
+``--particles`` override the preset's; ``--pair-cache`` sets the cap of the per-pair caches
+(a diagnostic of memory, not a config key: it changes no result).  Progress lines go to stderr.  Never asserts.
 """
 
 from __future__ import annotations
@@ -62,10 +63,19 @@ def main() -> None:
     parser.add_argument("--inner-gap", default=None, help="numerics.brownian_inner_gap [m] or null")
     parser.add_argument("--duration", type=float, default=None, help="numerics.duration [s]")
     parser.add_argument("--particles", type=int, default=None, help="particles.num_particles")
+    parser.add_argument("--pair-cache", type=int, default=None,
+                        help="diagnostic: Params.pair_cache, the entries each per-pair cache may hold before "
+                             "both are emptied (0: the engine's default; 10**12: never emptied)")
     args = parser.parse_args()
     logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(message)s")
 
     from claysed.engine import load_config, simulate
+
+    if args.pair_cache is not None:  # not a config key: it changes no result (tests/test_brownian.py)
+        from claysed.engine import run as engine_run
+
+        make_params = engine_run.engine_state.make_params
+        engine_run.engine_state.make_params = lambda *a, **k: make_params(*a, **k)._replace(pair_cache=args.pair_cache)
 
     run = preset_run(args.preset)
     numerics = run.setdefault("numerics", {})
