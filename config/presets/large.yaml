@@ -11,8 +11,10 @@
 # What one job asks for (resources.simulate), from benchmarks/large_run.py (2026-12-21,
 # a 2-core AMD EPYC VM, idle): the whole 7 s run takes about 25 min of wall time on 2
 # threads (docs/engine.md, "Scale"); runtime 90 leaves a margin for a slower machine.
-# Memory: under 1 kB per particle besides the frames, plus 71 stored frames of 25 B per
-# particle (178 MB) and the netCDF write: mem_mb 3000 leaves a margin.
+# Memory: the whole 7 s run peaked at 3.9 kB per particle above the compiled process
+# (before the per-pair caches were bounded; 3.1 kB with the bound at 1e4 particles), so
+# ~400 MB, plus 71 stored frames of 25 B per particle (178 MB) and the netCDF write:
+# mem_mb 3000 leaves a margin.
 preset: large
 preset_note: >-
   Brownian motion on (as the brownian preset), 100,000 particles at 1 mM / 50 mV, one seed:
