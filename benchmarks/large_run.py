@@ -32,16 +32,9 @@ import time
 from pathlib import Path
 
 import yaml
+from scale import _rss_kib  # (benchmarks/scale.py: the resident set size now, KiB)
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _rss_kib() -> int:
-    with open("/proc/self/status") as handle:
-        for line in handle:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    return 0
 
 
 def preset_run(path: Path) -> dict:
