@@ -16,8 +16,6 @@ from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
-
 import numpy as np
 
 from large_run import ROOT, preset_run
@@ -29,7 +27,7 @@ def main() -> None:
     from claysed.engine.run import _setup, force_chunks
 
     n, duration, cap = int(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
-    raw = preset_run(Path(ROOT / "config" / "presets" / "large.yaml"))
+    raw = preset_run(ROOT / "config" / "presets" / "large.yaml")
     raw["particles"]["num_particles"] = n
     raw["numerics"].update(duration=duration, frame_interval=duration)
     config = load_config(raw)

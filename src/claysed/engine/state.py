@@ -114,7 +114,7 @@ class Rigid(NamedTuple):
     hrate: np.ndarray  # float64[6, n], rates or drift (3 rows) and noise (3 rows) being swept
 
 
-_PLAIN = 12  # the float64[n] fields at the head of Rigid
+_PLAIN = Rigid._fields.index("hon")  # the float64[n] fields at the head of Rigid
 
 
 def new_rigid(n: int) -> Rigid:
