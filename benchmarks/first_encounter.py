@@ -6,13 +6,13 @@
 
 A pair that reaches the inner gap for the first time costs the zone's quadratures
 (``traps.well_of`` with bonding on, then ``barrier.capture_probability`` when the zone
-holds no well); both are cached per particle pair (``w.traps.wells``, ``w.splitting``).
+holds no well); both are cached per particle pair (``w.pairs``, engine.paircache).
 
 * **per call**: CPU time of each kernel over 4,000 pairs drawn from the run's particles
   (the paper's sizes, 1 mM (``--ionic-strength``) / 50 mV, the inner gap the step implies), each kernel timed on
   its own after compiling, in a Numba loop (as the engine calls them).
 * **per step**: the N-particle run (the paper system, one thread) for ``--steps`` steps;
-  the number of distinct pairs decided (cached entries at the end) per step, and their
+  the number of distinct pairs decided (wells computed, with no eviction) per step, and their
   cost at the per-call time, against the run's CPU time per step (the first steps include
   the setup: the run's CPU time is that of the whole ``simulate`` call).
 
@@ -88,14 +88,14 @@ def per_call(dt: float, pairs: int = 4000) -> dict[str, float]:
 def per_step(n: int, steps: int, dt: float) -> dict[str, float]:
     """Distinct pairs decided per step in an n-particle run (the Work record is captured
     from the run's setup)."""
-    from claysed.engine import simulate
+    from claysed.engine import paircache, simulate
     from claysed.engine import state as engine_state
 
     captured = []
     original = engine_state.new_work
 
-    def keep(label):
-        w = original(label)
+    def keep(label, params=None):
+        w = original(label, params)
         captured.append(w)
         return w
 
@@ -108,10 +108,13 @@ def per_step(n: int, steps: int, dt: float) -> dict[str, float]:
     finally:
         engine_state.new_work = original
     w = captured[-1]
-    keys = set(w.splitting.keys()) | set(w.traps.wells.keys())
+    stats = w.pairs.stats
+    if stats[paircache.S_EVICTIONS]:  # then a pair may have been computed twice
+        raise SystemExit(f"the pair cache evicted {stats[paircache.S_EVICTIONS]} pairs: run fewer --steps")
     c = traj.counters
-    return {"cpu_per_step": cpu / c["steps"], "pairs": len(keys), "wells": len(w.traps.wells),
-            "splitting": len(w.splitting), "steps": c["steps"],
+    return {"cpu_per_step": cpu / c["steps"], "pairs": int(stats[paircache.S_WELLS]),
+            "wells": int(stats[paircache.S_WELLS]), "splitting": int(stats[paircache.S_PROBABILITIES]),
+            "steps": c["steps"],
             "decisions": c["barrier_captures"] + c["barrier_escapes"] + c["trap_bonds"]}
 
 

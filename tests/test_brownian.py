@@ -396,11 +396,12 @@ def test_secondary_minimum_escape_time_matches_the_first_passage_quadrature(tmp_
     assert abs(times.mean() - t_ref) < 4 * sem + frame, (times.mean(), t_ref, sem)
 
 
-def test_bounded_pair_caches_change_no_bit():
-    # the per-pair caches of Brownian mode (capture probabilities, wells) are emptied when
-    # they exceed Params.pair_cache; their values are pure functions of the pair, so a run
-    # with a cap of 8 entries, emptied many times, has the bits of one that keeps them all
-    from claysed.engine import brownian, state as engine_state
+def test_bounded_pair_cache_changes_no_bit():
+    # Brownian mode's per-pair cache (capture probabilities, wells: engine.paircache) has
+    # Params.pair_cache slots and evicts the least recently used pair of a full bucket; its
+    # values are pure functions of the pair, so a run with one bucket of 8 slots, evicting
+    # many times, has the bits of one whose table never fills
+    from claysed.engine import brownian, paircache, state as engine_state
     from claysed.engine.initial import make_initial_state
 
     cfg = load_config({"physics": {"brownian": True, "ionic_strength": 0.01},  # wells and trap bonds
@@ -408,20 +409,53 @@ def test_bounded_pair_caches_change_no_bit():
     initial = make_initial_state(cfg)
     n = initial.radius.size
     results = []
-    for cap in (0, 8):
+    for slots in (1 << 16, 8):
         x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
-        p, b, w, _ = run._setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
+        p, b, _, _ = run._setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
                                 np.full(n, np.nan))
-        p = p._replace(pair_cache=cap)
+        p = p._replace(pair_cache=slots)
+        w = engine_state.new_work(b.label, p)
+        assert w.pairs.key.size == slots
         counters, fault = np.zeros(engine_state.NUM_COUNTERS, np.int64), np.zeros(5)
         status, _ = brownian.advance(b, p, w, 0.0, 0.05, 10**9, counters, fault, run.force_chunks(n, 1))
         assert status == 0
         results.append((b, w, counters))
     (b0, w0, c0), (b1, w1, c1) = results
-    assert len(w0.traps.wells) > 32 and c0[engine_state.COUNTER_NAMES.index("trap_bonds")] > 0
-    assert len(w1.traps.wells) <= 8 and len(w1.splitting) <= 8  # emptied
+    s0, s1 = w0.pairs.stats, w1.pairs.stats
+    assert s0[paircache.S_EVICTIONS] == 0 and s0[paircache.S_WELLS] > 32
+    assert c0[engine_state.COUNTER_NAMES.index("trap_bonds")] > 0
+    # the large table computed each pair's well once: as many as it holds
+    assert s0[paircache.S_WELLS] == np.count_nonzero(w0.pairs.key >= 0)
+    assert s1[paircache.S_EVICTIONS] > 100 and s1[paircache.S_WELLS] > s0[paircache.S_WELLS]  # computed again
     assert np.array_equal(c0, c1)
     for name in ("x", "y", "label", "mobile", "bond_time"):
         assert np.array_equal(getattr(b0, name), getattr(b1, name), equal_nan=True), name
     for name in ("core", "i", "j", "release", "fate", "count"):
         assert np.array_equal(getattr(w0.traps, name), getattr(w1.traps, name)), name
+
+
+def test_pair_cache_keeps_the_recently_used_pairs():
+    # engine.paircache.slot_of against its definition: a key is found where it was put;
+    # a new key takes an empty slot of its bucket first, then the least recently used one
+    from claysed.engine import paircache
+
+    c = paircache.new_pair_cache(paircache.WAYS)  # one bucket
+    slots = [paircache.slot_of(c, k) for k in range(paircache.WAYS)]
+    assert sorted(slots) == list(range(paircache.WAYS)) and (c.key >= 0).all()
+    assert np.isnan(c.value).all() and c.stats[paircache.S_EVICTIONS] == 0
+    c.value[slots[3], 0] = 0.25
+    for k in range(paircache.WAYS):  # touch every key but 5, in order: 5 becomes the oldest
+        if k != 5:
+            assert paircache.slot_of(c, k) == slots[k]
+    assert paircache.slot_of(c, 3) == slots[3] and c.value[slots[3], 0] == 0.25  # kept
+    s = paircache.slot_of(c, 100)
+    assert s == slots[5] and c.key[s] == 100 and np.isnan(c.value[s]).all()
+    assert c.stats[paircache.S_EVICTIONS] == 1
+    big = paircache.new_pair_cache(1000)
+    assert big.key.size == 1000 and big.value.shape == (1000, 5)
+    keys = np.arange(0, 10**9, 10**9 // 900)
+    for k in keys:
+        paircache.slot_of(big, k)
+    # a few full buckets evict (hashing is not perfect), but nearly every key is still held
+    held = np.isin(keys, big.key).mean()
+    assert held > 0.9, held

@@ -90,3 +90,25 @@ def test_member_grouping_is_kept_only_while_the_labels_stay():
         for c in range(n):
             assert list(order[first[c]:first[c + 1]]) == [i for i in range(n) if label[i] == c]
         assert first[n] == n
+
+
+def test_work_without_hydrodynamics_arrays_is_refused_when_they_are_needed():
+    # state.new_work sizes the hydrodynamics arrays by the run's options: one row when both
+    # lubrication and cluster hydrodynamics are off; hydro.begin refuses such a record for
+    # a run that needs them rather than read past its arrays
+    import numpy as np
+
+    from claysed.engine import hydro, load_config, state
+
+    label = np.arange(50, dtype=np.int64)
+    cfg = load_config({"physics": {"brownian": True}, "particles": {"num_particles": 50}})
+    p = state.make_params(cfg, 1e-5, 1e-5, inner_gap=1e-8)
+    w = state.new_work(label, p)
+    assert w.rig.hsig.shape == (1, 3) and w.rig.hrate.shape == (6, 1) and w.rig.fx.size == 50
+    hydro.begin(w, p)  # off: accepted
+    for option in ("lubrication", "cluster_hydro"):
+        with pytest.raises(ValueError, match="without its arrays"):
+            hydro.begin(w, p._replace(**{option: True}))
+        full = state.new_work(label, p._replace(**{option: True}))
+        assert full.rig.hsig.shape == (50, 3) and full.rig_p.hmob.shape == (50, 5)
+        hydro.begin(full, p._replace(**{option: True}))

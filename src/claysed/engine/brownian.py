@@ -29,6 +29,7 @@ from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, 
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.hydro import begin, kirkwood_riseman_noise, lubricate_kicks, lubrication_beta
 from claysed.engine.neighbours import largest_closing, max_displacement_sq, min_image, neighbour_list, pair_of
+from claysed.engine.paircache import S_PROBABILITIES, S_WELLS, V_PROBABILITY, V_WELL, slot_of
 from claysed.engine.pairs import pair_forces
 from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, uniforms4
 from claysed.engine.state import (C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS,
@@ -209,23 +210,29 @@ def _entered(x, y, x0, y0, radius, mobility, i, j, dt, step, p):
 @numba.njit(cache=True, inline="always")
 def _capture_probability(b, p, w, i, j):
     """The pair's splitting probability, computed once per particle pair and kept in
-    w.splitting (it depends only on the two radii and potentials)."""
-    key = i * b.x.size + j
-    if key in w.splitting:
-        return w.splitting[key]
-    prob = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap, p.inner_gap,
-                               p.release_gap, p)
-    w.splitting[key] = prob
-    return prob
+    w.pairs (it depends only on the two radii and potentials)."""
+    c = w.pairs
+    s = slot_of(c, i * b.x.size + j)
+    if math.isnan(c.value[s, V_PROBABILITY]):
+        c.value[s, V_PROBABILITY] = capture_probability(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p.capture_gap,
+                                                        p.inner_gap, p.release_gap, p)
+        c.stats[S_PROBABILITIES] += 1
+    return c.value[s, V_PROBABILITY]
 
 
 @numba.njit(cache=True, inline="always")
 def _well(b, p, w, i, j):
-    """The pair's well inside the inner gap (traps.well_of), computed once per particle pair."""
-    key = i * b.x.size + j
-    if key not in w.traps.wells:
-        w.traps.wells[key] = well_of(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p)
-    return w.traps.wells[key]
+    """The pair's well inside the inner gap (traps.well_of), computed once per particle pair
+    and kept in w.pairs."""
+    c = w.pairs
+    s = slot_of(c, i * b.x.size + j)
+    if math.isnan(c.value[s, V_WELL]):
+        well = well_of(b.radius[i], b.radius[j], b.psi[i], b.psi[j], p)
+        for k in range(4):
+            c.value[s, V_WELL + k] = well[k]
+        c.stats[S_WELLS] += 1
+    v = c.value[s]
+    return (v[V_WELL], v[V_WELL + 1], v[V_WELL + 2], v[V_WELL + 3])
 
 
 @numba.njit(cache=True)
@@ -427,11 +434,6 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     nl = neighbour_list(b, p, w.traps.core, 0)
     counters[C_REBUILDS] += 1
     steps = 0
-    # the per-pair caches grow with every new pair that reaches the inner gap (~6 pairs per
-    # particle in 3.5 s of the large preset, ~125 B each): bounded at 8 per particle, they
-    # stay under ~1 kB per particle.  A cap of 2 per particle cost 10 % more time there:
-    # emptied too often, the pairs still meeting are computed again (docs/engine.md, "Scale")
-    cache_max = p.pair_cache if p.pair_cache > 0 else max(8 * b.x.size, 65536)
     while True:
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
@@ -463,9 +465,6 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if status == OK and w.traps.count[0] > 0:
             status, broken = release_traps(b, p, w, t, counters, fault)
             captured = captured or broken
-        if len(w.splitting) > cache_max or len(w.traps.wells) > cache_max:
-            w.splitting.clear()  # (recomputed on the pairs' next decisions, with the same bits)
-            w.traps.wells.clear()
         if status != OK:
             return status, t
         if captured:

@@ -184,6 +184,8 @@ def begin(w, p):
     every stored tensor, so that they are computed from the positions of this moment (a
     run resumed at a frame then has the same tensors as one that never stopped)."""
     for r in (w.rig, w.rig_p):
+        if (p.cluster_hydro or p.lubrication) and r.hsig.shape[0] != w.xp.size:
+            raise ValueError("hydrodynamics on, but the Work record was made without its arrays (state.new_work)")
         r.hon[0] = p.cluster_hydro
         r.hsig[:, 0] = -1
         r.hlabel[:] = -1

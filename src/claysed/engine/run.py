@@ -109,7 +109,7 @@ def _setup(config: RunConfig, state: InitialState, x, y, label, mobile, bond_tim
     bodies = engine_state.make_bodies(config, state, x, y, label, mobile, bond_time)
     ph = config.physics
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
-    return params, bodies, engine_state.new_work(label), debye
+    return params, bodies, engine_state.new_work(label, params), debye
 
 
 def preflight(config: RunConfig) -> None:

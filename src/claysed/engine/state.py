@@ -61,9 +61,9 @@ class Params(NamedTuple):
     brownian_displacement: float = 0.0  # m, rms step of the most mobile cluster (0: fixed step dt_brownian)
     lubrication: bool = False  # Honig lubrication along lines of centres (claysed.engine.hydro)
     cluster_hydro: bool = False  # Kirkwood-Riseman mobility of rigid clusters (claysed.engine.hydro)
-    # Brownian mode: entries each per-pair cache (Work.splitting, Traps.wells) may hold
-    # before both are emptied (0: max(8 N, 65536)); the cached values are pure functions of
-    # the pair, so this changes memory and time, never a result (claysed.engine.brownian.advance)
+    # Brownian mode: slots of the per-pair cache (Work.pairs; 0: paircache.default_slots);
+    # its values are pure functions of the pair, so this changes memory and time, never a
+    # result (claysed.engine.paircache)
     pair_cache: int = 0
 
 
@@ -117,11 +117,15 @@ class Rigid(NamedTuple):
 _PLAIN = Rigid._fields.index("hon")  # the float64[n] fields at the head of Rigid
 
 
-def new_rigid(n: int) -> Rigid:
+def new_rigid(n: int, hydro: bool = True) -> Rigid:
+    """Work arrays for n particles; without ``hydro`` (neither physics.lubrication nor
+    physics.cluster_hydrodynamics) the hydrodynamics arrays hold one row, never read
+    (hydro.begin refuses such a record when either is on)."""
     plain = [np.empty(n) for _ in range(_PLAIN)]
-    return Rigid(*plain, np.zeros(1, np.bool_), np.full((n, 3), -1, np.int64), np.zeros(n, np.int64),
-                 np.zeros((n, 8)), np.zeros((n, 4)), np.full(n, -1, np.int64), np.zeros(n, np.int64),
-                 np.zeros(n + 1, np.int64), np.zeros((n, 5)), np.zeros((6, n)))
+    m = n if hydro else 1
+    return Rigid(*plain, np.zeros(1, np.bool_), np.full((m, 3), -1, np.int64), np.zeros(m, np.int64),
+                 np.zeros((m, 8)), np.zeros((m, 4)), np.full(m, -1, np.int64), np.zeros(m, np.int64),
+                 np.zeros(m + 1, np.int64), np.zeros((m, 5)), np.zeros((6, m)))
 
 
 # counters (int64 array) accumulated by the integrators
@@ -202,17 +206,19 @@ class Work(NamedTuple):
     xp: np.ndarray  # m, predicted positions
     yp: np.ndarray
     push: np.ndarray  # float64[4 n], wall overlaps per cluster
-    splitting: object  # numba typed Dict int64 -> float64: Brownian capture probability per pair i n + j
+    pairs: object  # paircache.PairCache: Brownian capture probabilities and wells per pair i n + j
     traps: object  # traps.Traps: Brownian mode's reversible bonds and permanent groups
 
 
-def new_work(label: np.ndarray) -> Work:
+def new_work(label: np.ndarray, params: Params | None = None) -> Work:
     """Work space for N = label.size particles whose current clusters (``label``) are all
-    permanently bonded (trap bonds, if any, are restored by the caller)."""
-    from numba import typed, types
-
+    permanently bonded (trap bonds, if any, are restored by the caller).  ``params`` sizes
+    the hydrodynamics arrays and the pair cache (None: every array full, the default cache)."""
+    from claysed.engine.paircache import default_slots, new_pair_cache
     from claysed.engine.traps import new_traps
 
     n = label.size
-    splitting = typed.Dict.empty(key_type=types.int64, value_type=types.float64)
-    return Work(new_rigid(n), new_rigid(n), np.empty(n), np.empty(n), np.empty(4 * n), splitting, new_traps(label))
+    hydro = params is None or params.lubrication or params.cluster_hydro
+    slots = params.pair_cache if params is not None and params.pair_cache > 0 else default_slots(n)
+    return Work(new_rigid(n, hydro), new_rigid(n, hydro), np.empty(n), np.empty(n), np.empty(4 * n),
+                new_pair_cache(slots), new_traps(label))

@@ -59,16 +59,12 @@ class Traps(NamedTuple):
     release: np.ndarray  # float64[N], s: when bond k breaks (inf: never within any run)
     fate: np.ndarray  # int8[N]: FATE_FALL (into the primary minimum) or FATE_ESCAPE
     count: np.ndarray  # int64[1]: number of trap bonds
-    wells: object  # numba typed Dict int64 -> UniTuple(float64, 4): per pair i n + j, see well_of
 
 
 def new_traps(label: np.ndarray) -> Traps:
-    from numba import typed, types
-
     n = label.size
-    wells = typed.Dict.empty(key_type=types.int64, value_type=types.UniTuple(types.float64, 4))
     return Traps(label.astype(np.int64).copy(), np.zeros(n, np.int64), np.zeros(n, np.int64), np.full(n, np.inf),
-                 np.zeros(n, np.int8), np.zeros(1, np.int64), wells)
+                 np.zeros(n, np.int8), np.zeros(1, np.int64))
 
 
 @numba.njit(cache=True)
