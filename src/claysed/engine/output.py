@@ -149,6 +149,7 @@ class FrameWriter:
         self.names = [name for name, _, _ in _frame_variables(periodic_y)]
         if resume and self.partial.exists():
             self.nc = netCDF4.Dataset(self.partial, "a")
+            self._uncached()
             return
         n = initial.radius.size
         nc = self.nc = netCDF4.Dataset(self.partial, "w", format="NETCDF4")
@@ -172,6 +173,16 @@ class FrameWriter:
             var[:] = values
         var = nc.createVariable("bond_time", "f8", ("particle",), zlib=True, complevel=4, fill_value=np.nan)
         var.setncatts(_BOND_TIME_ATTRS)
+        self._uncached()
+
+    def _uncached(self) -> None:
+        """No chunk cache for the per-frame variables: each write fills one whole chunk (a
+        frame), which HDF5 then compresses and writes at once.  netCDF's default cache
+        (64 MiB per variable with netCDF-C 4.10) would keep up to 64 MiB of written frames
+        of each variable in memory: at 10^4-10^5 particles, about the whole uncompressed
+        trajectory of a 7 s run (docs/engine.md, "Scale", session 9)."""
+        for name in self.names:
+            self.nc[name].set_var_chunk_cache(size=0, nelems=1, preemption=1.0)
 
     def write(self, k: int, t: float, frame: dict) -> None:
         """Frame k at time t (s): ``frame`` maps each per-frame variable to its (N,) values."""
