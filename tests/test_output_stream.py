@@ -77,3 +77,21 @@ def test_killed_streamed_run_resumes_into_its_partial_file(tmp_path, monkeypatch
     simulate(cfg, progress=False, checkpoint=checkpoint, resume=True, output=out)
     assert out.exists() and not checkpoint.exists()
     _same_file(tmp_path / "whole.nc", out)
+
+
+def test_streamed_frames_are_not_kept_in_memory(tmp_path):
+    # a streamed run holds one frame: the writer's per-frame variables have no HDF5 chunk
+    # cache (netCDF's default, 64 MiB per variable, would keep the written frames, nearly a
+    # 10^5-particle 7 s trajectory), on a new file and on a partial file reopened to resume
+    from claysed.engine.initial import make_initial_state
+    from claysed.engine.output import FrameWriter
+
+    initial = make_initial_state(load_config(CONFIGS["deterministic"]))
+    frame = {name: np.zeros(initial.radius.size) for name in ("x", "y", "aggregate_id", "deposited", "image_x")}
+    for resume in (False, True):
+        writer = FrameWriter(tmp_path / "t.nc", initial, periodic_y=False, resume=resume)
+        assert writer.names and set(writer.names) <= set(frame) | {"image_y"}
+        for name in writer.names:
+            assert writer.nc[name].get_var_chunk_cache()[0] == 0, name
+        writer.write(int(resume), float(resume), frame)
+        writer.abandon()
