@@ -36,7 +36,10 @@ def min_image(dx, box_w, periodic):
     """Separation ``dx`` folded to the nearest image when the axis is periodic with
     period ``box_w`` (either axis: pass box_h, periodic_y for y)."""
     if periodic:  # 1 / box_w is hoisted out of the callers' loops; a division is not
-        return dx - box_w * math.floor(dx * (1.0 / box_w) + 0.5)
+        t = dx * (1.0 / box_w) + 0.5
+        if 0.0 <= t < 1.0:  # the nearest image already: floor(t) = 0, the same bits without
+            return dx  # the rounding in the pair loops' dependency chain (~3 ns a pair)
+        return dx - box_w * math.floor(t)
     return dx
 
 
