@@ -16,7 +16,7 @@ streamed to a netCDF file in a temporary directory (removed afterwards), and pri
 * the run's counters and the load (1-minute average) before and after.
 
 ``--dt``, ``--inner-gap`` (m, or ``null`` for the automatic gap), ``--duration`` and
-``--particles`` override the preset's; ``--pair-cache`` sets the cap of the per-pair caches
+``--particles`` override the preset's; ``--pair-cache`` sets the slots of the per-pair cache
 (a diagnostic of memory, not a config key: it changes no result).  Progress lines go to stderr.  Never asserts.
 """
 
@@ -57,8 +57,8 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=None, help="numerics.duration [s]")
     parser.add_argument("--particles", type=int, default=None, help="particles.num_particles")
     parser.add_argument("--pair-cache", type=int, default=None,
-                        help="diagnostic: Params.pair_cache, the entries each per-pair cache may hold before "
-                             "both are emptied (0: the engine's default; 10**12: never emptied)")
+                        help="diagnostic: Params.pair_cache, the slots of the per-pair cache "
+                             "(engine.paircache; 0: the engine's default, 4 per particle)")
     args = parser.parse_args()
     logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(message)s")
 
