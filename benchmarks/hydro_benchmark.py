@@ -1,6 +1,7 @@
 """Cost of the hydrodynamics options on the paper run (issue 16).
 
     .venv/bin/python benchmarks/hydro_benchmark.py [--ionic-strength 1.0] [--duration 7]
+    .venv/bin/python benchmarks/hydro_benchmark.py --interleave        # the two runs side by side in time
 
 Runs the paper run (700 particles, 7 s, the default config) deterministic and Brownian,
 each with free draining and with ``physics.lubrication: honig`` plus
@@ -9,6 +10,13 @@ each (time.process_time: the machine is shared, so wall time would measure the o
 jobs), the ratio on/off, the run's counters, and the machine's load average before and
 after (process time still rises a little on a loaded machine: shared caches and cores).  A short warm-up run of each combination
 compiles the kernels first.  Prints; never asserts.
+
+With ``--interleave`` the runs with and without the options advance together, one frame
+(0.1 s) at a time, alternating which goes first; each one's CPU time is the sum over its
+frames.  This machine's speed drifts by 10-25 % over minutes, and whole runs made one after
+the other took that drift into their ratio; interleaved, both runs see the same machine.
+The runs are those of the engine's integrators called frame by frame as ``simulate`` does
+(same records, same frame times), without writing frames.
 """
 
 from __future__ import annotations
@@ -28,10 +36,50 @@ def _config(ionic_strength: float, duration: float, brownian: bool, options: dic
                         "numerics": {"duration": duration, "frame_interval": min(0.1, duration)}})
 
 
+def interleaved(args, brownian: bool) -> None:
+    """The runs with and without the options, frame by frame in turns (see the docstring)."""
+    import numpy as np
+
+    from claysed.engine import brownian as bd
+    from claysed.engine import heun, state
+    from claysed.engine.initial import make_initial_state
+    from claysed.engine.run import _setup, force_chunks, frame_times
+
+    runs, cpu = {}, {name: 0.0 for name in OPTIONS}
+    for name, options in OPTIONS.items():
+        cfg = _config(args.ionic_strength, args.duration, brownian, options)
+        initial = make_initial_state(cfg)
+        n = initial.radius.size
+        x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
+        p, b, w, _ = _setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
+                            np.full(n, np.nan))
+        runs[name] = (b, p, w, np.zeros(state.NUM_COUNTERS, np.int64), np.zeros(5), force_chunks(n, 1))
+    integrator = bd.advance if brownian else heun.advance
+    times = frame_times(args.duration, cfg.numerics.frame_interval)
+    for k in range(1, times.size):
+        for name in (OPTIONS if k % 2 else reversed(list(OPTIONS))):
+            b, p, w, counters, fault, bounds = runs[name]
+            start = time.process_time()
+            status, _ = integrator(b, p, w, float(times[k - 1]), float(times[k]), 2_000_000_000, counters, fault,
+                                   bounds)
+            cpu[name] += time.process_time() - start
+            if status != 0:
+                raise RuntimeError(f"{name} run stopped with status {status} at frame {k}: {fault}")
+    kind = "Brownian" if brownian else "deterministic"
+    for name in OPTIONS:
+        b, counters = runs[name][0], runs[name][3]
+        used = {k: int(v) for k, v in zip(state.COUNTER_NAMES, counters) if v}
+        print(f"  {kind:13s} hydrodynamics {name:3s}: {cpu[name]:7.1f} s CPU, {np.unique(b.label).size} clusters "
+              f"at the end, {used}", flush=True)
+    print(f"  {kind:13s} ratio on/off, interleaved: {cpu['on'] / cpu['off']:.2f} "
+          f"(load average {os.getloadavg()[0]:.1f})", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ionic-strength", type=float, default=1.0)  # Brownian mode refuses 0.1 M (a trap inside the inner zone)
     parser.add_argument("--duration", type=float, default=7.0)
+    parser.add_argument("--interleave", action="store_true", help="advance both runs frame by frame in turns")
     args = parser.parse_args()
     for brownian in (False, True):
         for options in OPTIONS.values():
@@ -39,6 +87,9 @@ def main() -> None:
     print(f"paper run: 700 particles, {args.duration:g} s, {args.ionic_strength:g} M, 50 mV (process CPU time), "
           f"load average {os.getloadavg()[0]:.1f}")
     for brownian in (False, True):
+        if args.interleave:
+            interleaved(args, brownian)
+            continue
         cpu = {}
         for name, options in OPTIONS.items():
             start = time.process_time()
