@@ -8,13 +8,12 @@
 # at 1 mM, 10 mM and 1 M (docs/engine.md, "Convergence with the step", "At a fixed inner
 # gap"; benchmarks/brownian_step_convergence.py --inner-gap 1e-7).  The inner gap is a
 # parameter of the model: compare this run with others at the same 100 nm.
-# What one job asks for (resources.simulate), from benchmarks/large_run.py (2026-12-21,
-# a 2-core AMD EPYC VM, idle): the whole 7 s run takes about 25 min of wall time on 2
-# threads (docs/engine.md, "Scale"); runtime 90 leaves a margin for a slower machine.
-# Memory: the whole 7 s run peaked at 3.9 kB per particle above the compiled process
-# (before the per-pair caches were bounded; 3.1 kB with the bound at 1e4 particles), so
-# ~400 MB, plus 71 stored frames of 25 B per particle (178 MB) and the netCDF write:
-# mem_mb 3000 leaves a margin.
+# What one job asks for (resources.simulate), from benchmarks/large_run.py (2-core AMD
+# EPYC VMs, idle): the whole 7 s run took 29.7 min of wall time on 2 threads on 2026-12-21
+# and 20.9 min on 2026-12-22 (docs/engine.md, "Scale"); runtime 90 leaves a margin for a
+# slower machine.  Memory: on 2026-12-22 the whole run peaked at 1.1 kB per particle above
+# the compiled process (~110 MB over its ~300 MB; 3.9 kB before the pair cache was bounded
+# and the writer's chunk cache turned off): mem_mb 3000 leaves a wide margin.
 preset: large
 preset_note: >-
   Brownian motion on (as the brownian preset), 100,000 particles at 1 mM / 50 mV, one seed:
