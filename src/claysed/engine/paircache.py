@@ -28,6 +28,7 @@ MIN_SLOTS = 4096
 # value columns: the capture probability, then the well (traps.well_of: h_w, p_visit, tau D, p_fall);
 # NaN: not computed yet
 V_PROBABILITY, V_WELL = 0, 1
+COLUMNS = V_WELL + 4
 # stats: computed probabilities, computed wells, pairs evicted from a full bucket
 S_PROBABILITIES, S_WELLS, S_EVICTIONS = 0, 1, 2
 
@@ -36,7 +37,7 @@ class PairCache(NamedTuple):
     """The table: slot s of bucket k is index k * WAYS + s."""
 
     key: np.ndarray  # int64[slots], i n + j of the pair held (-1: empty)
-    value: np.ndarray  # float64[slots, 5], see V_PROBABILITY, V_WELL
+    value: np.ndarray  # float64[slots, COLUMNS], see V_PROBABILITY, V_WELL
     used: np.ndarray  # int64[slots], the clock at the slot's last lookup
     clock: np.ndarray  # int64[1], lookups so far
     stats: np.ndarray  # int64[3], see S_PROBABILITIES
@@ -51,7 +52,7 @@ def new_pair_cache(slots: int) -> PairCache:
     """An empty table of at least ``slots`` slots (rounded up to whole buckets)."""
     buckets = max(1, -(-int(slots) // WAYS))
     size = buckets * WAYS
-    return PairCache(np.full(size, -1, np.int64), np.full((size, 5), np.nan), np.zeros(size, np.int64),
+    return PairCache(np.full(size, -1, np.int64), np.full((size, COLUMNS), np.nan), np.zeros(size, np.int64),
                      np.zeros(1, np.int64), np.zeros(3, np.int64))
 
 
@@ -74,6 +75,6 @@ def slot_of(c, key):
         c.stats[S_EVICTIONS] += 1
     c.key[oldest] = key
     c.used[oldest] = c.clock[0]
-    for v in range(5):
+    for v in range(COLUMNS):
         c.value[oldest, v] = math.nan
     return oldest
