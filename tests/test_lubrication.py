@@ -164,3 +164,34 @@ def test_free_pairs_in_equilibrium_stay_in_it(tmp_path, model):
     sem = np.sqrt(np.var(near - share * inside) / k) / inside.mean()
     print(f"{model}: share {share:.4f}, expected {expected:.4f}, sem {sem:.4f}, pair-frames {inside.sum()}")
     assert abs(share - expected) < 4 * sem, (share, expected, sem)
+
+
+def test_pair_across_the_y_seam_is_lubricated_as_inside_the_box(tmp_path):
+    # Two 0.2 um spheres 20 nm apart (beta ~ 4.6), no forces, no bonding, Brownian, in a
+    # box periodic in x and y: once across the y seam, once in the middle of the box.  The
+    # noise is keyed by (seed, step, label), so the two runs draw the same numbers, and the
+    # physics is invariant under a shift by the period: the gaps must agree to rounding.
+    # (The lubrication sweep used to take the y separation without the minimum image: across
+    # the seam the pair saw no Honig factor, and its gap moved sqrt(beta) ~ 2x as far.)
+    d, gap0, h = 0.2e-6, 20e-9, 2e-5
+    gaps = []
+    for y_low in (h / 2 - 0.5 * (d + gap0), h - 0.5 * (d + gap0)):
+        y_high = (y_low + d + gap0) % h
+        path = _csv(tmp_path, [1e-5, 1e-5], [y_low, y_high], [d, d])
+        cfg = load_config({"physics": {"brownian": True, "gravity": 0.0, "double_layer_model": "none",
+                                       "van_der_waals_model": "none", "lubrication": "honig"},
+                           "particles": {"num_particles": 2, "diameter_min": d, "diameter_max": d,
+                                         "min_initial_gap": 0.0, "initial_state_csv": path},
+                           "domain": {"box_width": 2e-5, "box_height": h, "top_boundary": "periodic"},
+                           "numerics": {"bonding": False, "brownian_time_step": 1e-6, "duration": 2e-4,
+                                        "frame_interval": 2e-5}})
+        traj = simulate(cfg, progress=False)
+        dy = traj.y[:, 1] - traj.y[:, 0]
+        dy -= h * np.round(dy / h)
+        dx = traj.x[:, 1] - traj.x[:, 0]
+        dx -= 2e-5 * np.round(dx / 2e-5)
+        gaps.append(np.hypot(dx, dy) - d)
+    inside, seam = gaps
+    assert inside.min() > 2e-9 and np.ptp(inside) > 2e-9  # the pair moved, and stayed apart
+    # rounding: positions near h carry ~h * 2^-52 ~ 4e-21 m per step, 200 steps
+    np.testing.assert_allclose(seam, inside, rtol=0, atol=1e-15)

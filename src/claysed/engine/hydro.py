@@ -427,7 +427,7 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
             if ci == cj or (mob[ci, 0] == _DEPOSITED and mob[cj, 0] == _DEPOSITED):
                 continue
             dx = min_image(x[j] - x[i], p.box_w, p.periodic)
-            dy = y[j] - y[i]
+            dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
             dist = math.sqrt(dx * dx + dy * dy)
             gap = dist - radius[i] - radius[j]
             if gap >= p.cutoff or gap < p.inner_gap:
