@@ -99,6 +99,17 @@ def test_ziggurat_normals_follow_the_normal_law():
         quad = rng.normals4(11, k, 3, rng.STREAM_MOTION)
         assert rng.normal_pair(11, k, 6, rng.STREAM_MOTION) == quad[:2]
         assert rng.normal_pair(11, k, 7, rng.STREAM_MOTION) == quad[2:]
+    # normals4_pair (two blocks' rounds interleaved) is normals4 of both indices, bit for
+    # bit, over 10^5 blocks, including the words that miss their layer's rectangle (the
+    # wedge and tail path: about 1 % of them)
+    slow = 0
+    for k in range(50_000):
+        eight = rng.normals4_pair(11, k, 3, rng.STREAM_MOTION)
+        assert eight == rng.normals4(11, k, 3, rng.STREAM_MOTION) + rng.normals4(11, k, 4, rng.STREAM_MOTION), k
+        for index in (3, 4):
+            words = rng._block(11, k, index, rng.STREAM_MOTION, 0)
+            slow += sum(not rng._candidate(np.uint64(word))[2] for word in words)
+    assert slow > 1000, slow
 
 
 def test_free_diffusion_msd_is_4Dt():

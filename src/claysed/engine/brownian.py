@@ -31,11 +31,31 @@ from claysed.engine.hydro import begin, kirkwood_riseman_noise, lubricate_kicks,
 from claysed.engine.neighbours import largest_closing, max_displacement_sq, min_image, neighbour_list, pair_of
 from claysed.engine.paircache import S_PROBABILITIES, S_WELLS, V_PROBABILITY, V_WELL, slot_of
 from claysed.engine.pairs import pair_forces
-from claysed.engine.rng import STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, uniforms4
+from claysed.engine.rng import (STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, normals4_pair,
+                                uniforms4)
 from claysed.engine.state import (C_BARRIER_CAPTURES, C_BARRIER_ESCAPES, C_PRIMARY, C_REBUILDS, C_STEPS,
                                   C_TRAP_BONDS, C_TRAP_ESCAPES, C_TRAP_FALLS)
 from claysed.engine.traps import FATE_ESCAPE, FATE_FALL, NO_WELL, add_trap, merge_cores, split, well_of
 from claysed.engine.walls import enforce_walls, external_forces, singleton_walls
+
+
+@numba.njit(cache=True, inline="always")
+def _motion_normals(seed, step, k, needs, g):
+    """The translation normals of clusters 2k..2k+3 flagged in the bits of ``needs`` into
+    g[0:8] (cluster 2k + m gets g[2m], g[2m + 1]): the Philox blocks k and k + 1 of the
+    motion stream, both computed together when all four clusters need them
+    (rng.normals4_pair), else each block, or the half of it that is needed, alone.  Every
+    cluster gets the bits of its own normal_pair call either way."""
+    if needs == 15:
+        g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7] = normals4_pair(seed, step, k, STREAM_MOTION)
+        return
+    for h in range(2):
+        half = (needs >> (2 * h)) & 3
+        if half == 3:
+            g[4 * h], g[4 * h + 1], g[4 * h + 2], g[4 * h + 3] = normals4(seed, step, k + h, STREAM_MOTION)
+        elif half != 0:
+            m = 2 * h + (half >> 1)  # the one cluster of the block that needs it
+            g[2 * m], g[2 * m + 1] = normal_pair(seed, step, 2 * k + m, STREAM_MOTION)
 
 
 @numba.njit(cache=True)
@@ -43,33 +63,32 @@ def _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, memb
     """Per mobile cluster root c = 2k, 2k + 1 for the blocks k_lo <= k < k_hi: translation
     (q.cfx, q.cfy, m) and rotation q.ctq (rad) of one Euler-Maruyama step from the net
     force and torque in r.  Clusters 2k and 2k + 1 share the Philox block k of the motion
-    stream (rng.normal_pair), so it is drawn once for both, with the same bits as two
-    normal_pair calls.  ``amplitude`` holds each sphere's sqrt(2 kT dt / zeta) for
-    dt = dt_brownian (:func:`noise_amplitudes`), used for the clusters of one sphere
-    (members[c] == 1, or all of them while ``singletons``) when the step is dt_brownian.
-    A cluster of one sphere draws no rotation: its own turn moves nothing
-    (:func:`brownian_move`).  Each block writes only its own two clusters, so any split of
-    the blocks gives the same bits."""
+    stream (rng.normal_pair), drawn two blocks at a time (:func:`_motion_normals`), with
+    the same bits as a normal_pair call per cluster.  ``amplitude`` holds each sphere's
+    sqrt(2 kT dt / zeta) for dt = dt_brownian (:func:`noise_amplitudes`), used for the
+    clusters of one sphere (members[c] == 1, or all of them while ``singletons``) when the
+    step is dt_brownian.  A cluster of one sphere draws no rotation: its own turn moves
+    nothing (:func:`brownian_move`).  Each block writes only its own two clusters, so any
+    split of the blocks gives the same bits."""
     full = dt == p.dt_brownian
     n, label, mobile, hon, hsig, hlab = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab
     fx, fy, torque, czeta, cxi = r.cfx, r.cfy, r.ctq, r.czeta, r.cxi  # (out of the records once:
     sx, sy, turn = q.cfx, q.cfy, q.ctq  # ARCHITECTURE.md, "Hot loops")
-    for k in range(k_lo, k_hi):
+    g = np.empty(8)
+    for k in range(k_lo, k_hi, 2):
         c0 = 2 * k
-        need0 = label[c0] == c0 and mobile[c0]
-        need1 = c0 + 1 < n and label[c0 + 1] == c0 + 1 and mobile[c0 + 1]
-        if not (need0 or need1):
+        count = min(4 if k + 1 < k_hi else 2, n - c0)  # clusters c0..c0+count-1: blocks k (and k + 1)
+        needs = 0
+        for m in range(count):
+            if label[c0 + m] == c0 + m and mobile[c0 + m]:
+                needs |= 1 << m
+        if needs == 0:
             continue
-        if need0 and need1:
-            g0, g1, g2, g3 = normals4(p.seed, step, k, STREAM_MOTION)
-        else:
-            g0, g1 = normal_pair(p.seed, step, c0 if need0 else c0 + 1, STREAM_MOTION)
-            g2, g3 = g0, g1
-        for m in range(2):
-            c = c0 + m
-            if not (need0 if m == 0 else need1):
+        _motion_normals(p.seed, step, k, needs, g)
+        for m in range(count):
+            if not (needs >> m) & 1:
                 continue
-            n1, n2 = (g0, g1) if m == 0 else (g2, g3)
+            c, n1, n2 = c0 + m, g[2 * m], g[2 * m + 1]
             if hon and not singletons and hsig[c, 0] >= 2:  # Kirkwood-Riseman: 2 kT dt M
                 ex, ey, eth = kirkwood_riseman_noise(hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3], p.kT, dt, n1, n2,
                                                      normal_pair(p.seed, step, c, STREAM_ROTATION)[0])

@@ -65,6 +65,25 @@ def philox4x64(c0, c1, c2, c3, k0, k1):
     return c0, c1, c2, c3
 
 
+@numba.njit(cache=True, inline="always")
+def _philox4x64_pair(a0, a1, a2, a3, b0, b1, b2, b3, k0, k1):
+    """The Philox4x64-10 blocks of counters (a0..a3) and (b0..b3) under one key, their
+    rounds interleaved: two independent chains of multiplies in flight instead of one
+    (a block is a chain of ten dependent rounds; one at a time, a block cost ~2x the
+    multiplies' throughput).  The bits are those of two :func:`philox4x64` calls."""
+    for r in range(10):
+        if r > 0:
+            k0 = k0 + _W0
+            k1 = k1 + _W1
+        ahi0, alo0 = _mulhilo(_M0, a0)
+        ahi1, alo1 = _mulhilo(_M1, a2)
+        bhi0, blo0 = _mulhilo(_M0, b0)
+        bhi1, blo1 = _mulhilo(_M1, b2)
+        a0, a1, a2, a3 = ahi1 ^ a1 ^ k0, alo1, ahi0 ^ a3 ^ k1, alo0
+        b0, b1, b2, b3 = bhi1 ^ b1 ^ k0, blo1, bhi0 ^ b3 ^ k1, blo0
+    return a0, a1, a2, a3, b0, b1, b2, b3
+
+
 # The ziggurat: 256 layers of equal area V under f(x) = exp(-x^2 / 2), x >= 0.  Layer 0 is
 # the rectangle [0, R] x [0, f(R)] plus the tail beyond R; X[i] is the right edge of layer i
 # (X[0] = V / f(R), the width layer 0 would have as a rectangle), X[256] = 0.  R is the
@@ -87,19 +106,22 @@ _ZX, _ZK, _ZF = _ziggurat_tables()  # edges, fast-accept ratio X[i+1] / X[i], f 
 _S12 = np.uint64(12)
 _MASK8 = np.uint64(0xFF)
 _ONE = np.uint64(1)
+_KEY1 = np.uint64(0x636C6179736564)  # "claysed": the key's second word
+_SIGNS = np.array([1.0, -1.0])  # x * _SIGNS[sign] is -x exactly for sign 1, with no branch
 
 
 @numba.njit(cache=True)
 def _unit(word):
-    """Uniform in (0, 1) from the top 53 bits of a uint64."""
-    return (float(word >> _S11) + 0.5) * (1.0 / 9007199254740992.0)
+    """Uniform in (0, 1) from the top 53 bits of a uint64.  (Converted as int64, which
+    holds them exactly: one instruction, where x86 has none for uint64.)"""
+    return (float(np.int64(word >> _S11)) + 0.5) * (1.0 / 9007199254740992.0)
 
 
 @numba.njit(cache=True)
 def _block(seed, step, index, stream, extra):
     """The Philox block of counter (step, index, stream, extra) under the run's key."""
     return philox4x64(np.uint64(step), np.uint64(index), np.uint64(stream), np.uint64(extra),
-                      np.uint64(seed), np.uint64(0x636C6179736564))  # "claysed"
+                      np.uint64(seed), _KEY1)
 
 
 @numba.njit(cache=True)
@@ -113,7 +135,7 @@ def uniforms4(seed, step, index, stream):
 def _candidate(word):
     """A word's layer i (8 bits), sign (1 bit), and x = U X[i] with U (52 bits) in [0, 1)."""
     i = word & _MASK8
-    u = float(word >> _S12) * (1.0 / 4503599627370496.0)
+    u = float(np.int64(word >> _S12)) * (1.0 / 4503599627370496.0)  # (as in _unit)
     return i, u * _ZX[i], u < _ZK[i], (word >> np.uint64(8)) & _ONE
 
 
@@ -146,8 +168,8 @@ def _ziggurat_slow(word, seed, step, index, stream, slot):
 @numba.njit(cache=True, inline="always")
 def _normal(word, seed, step, index, stream, slot):
     i, x, fast, sign = _candidate(word)
-    if fast:
-        return -x if sign else x
+    if fast:  # (the sign by a multiply: as a branch it was mispredicted half the time)
+        return x * _SIGNS[sign]
     return _ziggurat_slow(word, seed, step, index, stream, slot)
 
 
@@ -158,6 +180,20 @@ def normals4(seed, step, index, stream):
     w0, w1, w2, w3 = _block(seed, step, index, stream, 0)
     return (_normal(w0, seed, step, index, stream, 0), _normal(w1, seed, step, index, stream, 1),
             _normal(w2, seed, step, index, stream, 2), _normal(w3, seed, step, index, stream, 3))
+
+
+@numba.njit(cache=True)
+def normals4_pair(seed, step, index, stream):
+    """The normals of :func:`normals4` for indices ``index`` and ``index + 1`` (8 normals,
+    the same bits), their two Philox blocks computed together (:func:`_philox4x64_pair`)."""
+    s, i0, i1, q = np.uint64(step), np.uint64(index), np.uint64(index + 1), np.uint64(stream)
+    a0, a1, a2, a3, b0, b1, b2, b3 = _philox4x64_pair(s, i0, q, np.uint64(0), s, i1, q, np.uint64(0),
+                                                      np.uint64(seed), _KEY1)
+    j = index + 1
+    return (_normal(a0, seed, step, index, stream, 0), _normal(a1, seed, step, index, stream, 1),
+            _normal(a2, seed, step, index, stream, 2), _normal(a3, seed, step, index, stream, 3),
+            _normal(b0, seed, step, j, stream, 0), _normal(b1, seed, step, j, stream, 1),
+            _normal(b2, seed, step, j, stream, 2), _normal(b3, seed, step, j, stream, 3))
 
 
 @numba.njit(cache=True)
