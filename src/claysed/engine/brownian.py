@@ -59,6 +59,36 @@ def _motion_normals(seed, step, k, needs, g):
 
 
 @numba.njit(cache=True)
+def _single_kicks(k_lo, k_hi, mobile, fx, fy, zeta, amplitude, sx, sy, turn, seed, step, dt, g):
+    """:func:`_cluster_kicks` while every cluster is one sphere and the step is dt_brownian
+    (zeta: the spheres' drags, amplitude: their kicks' rms), with its bits: four spheres
+    at a time when all four are mobile, else each as :func:`_motion_normals` draws it."""
+    n = mobile.size
+    for k in range(k_lo, k_hi, 2):
+        c0 = 2 * k
+        count = min(4 if k + 1 < k_hi else 2, n - c0)
+        if count == 4 and mobile[c0] and mobile[c0 + 1] and mobile[c0 + 2] and mobile[c0 + 3]:
+            four = normals4_pair(seed, step, k, STREAM_MOTION)  # (a tuple: through g this loop took 25 % longer)
+            for m in range(4):
+                c = c0 + m
+                sx[c] = fx[c] / zeta[c] * dt + amplitude[c] * four[2 * m]
+                sy[c] = fy[c] / zeta[c] * dt + amplitude[c] * four[2 * m + 1]
+                turn[c] = 0.0
+            continue
+        needs = 0
+        for m in range(count):
+            if mobile[c0 + m]:
+                needs |= 1 << m
+        _motion_normals(seed, step, k, needs, g)
+        for m in range(count):
+            if (needs >> m) & 1:
+                c = c0 + m
+                sx[c] = fx[c] / zeta[c] * dt + amplitude[c] * g[2 * m]
+                sy[c] = fy[c] / zeta[c] * dt + amplitude[c] * g[2 * m + 1]
+                turn[c] = 0.0
+
+
+@numba.njit(cache=True)
 def _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, members):
     """Per mobile cluster root c = 2k, 2k + 1 for the blocks k_lo <= k < k_hi: translation
     (q.cfx, q.cfy, m) and rotation q.ctq (rad) of one Euler-Maruyama step from the net
@@ -75,6 +105,9 @@ def _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, memb
     fx, fy, torque, czeta, cxi = r.cfx, r.cfy, r.ctq, r.czeta, r.cxi  # (out of the records once:
     sx, sy, turn = q.cfx, q.cfy, q.ctq  # ARCHITECTURE.md, "Hot loops")
     g = np.empty(8)
+    if singletons and full:
+        _single_kicks(k_lo, k_hi, mobile, fx, fy, czeta, amplitude, sx, sy, turn, p.seed, step, dt, g)
+        return
     for k in range(k_lo, k_hi, 2):
         c0 = 2 * k
         count = min(4 if k + 1 < k_hi else 2, n - c0)  # clusters c0..c0+count-1: blocks k (and k + 1)
