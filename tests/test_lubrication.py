@@ -195,3 +195,57 @@ def test_pair_across_the_y_seam_is_lubricated_as_inside_the_box(tmp_path):
     assert inside.min() > 2e-9 and np.ptp(inside) > 2e-9  # the pair moved, and stayed apart
     # rounding: positions near h carry ~h * 2^-52 ~ 4e-21 m per step, 200 steps
     np.testing.assert_allclose(seam, inside, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("gap", [5e-9, 50e-9, 300e-9])
+def test_step_rate_of_a_lubricated_pair_is_the_derivative_of_its_closing_speed(tmp_path, gap):
+    # Deterministic mode's step control bounds dt by stiffness_factor / rate, rate the pair's
+    # relaxation rate d(hdot)/dgap.  A lone pair of free spheres (no gravity) closing under
+    # van der Waals at 1 M: hdot = M F(h) / beta(h), M = 1/zeta1 + 1/zeta2.  The reference is
+    # a central difference of that, from the public force API and honig_beta.  (All three
+    # gaps lie below 0.8 of the 1 um cutoff, where the engine's factor is untapered.)
+    from claysed.engine import clusters, heun, run, state as engine_state
+    from claysed.engine.initial import make_initial_state
+
+    r1, r2 = 0.5 * D_BIG, 0.5 * D_SMALL
+    x, y = [10e-6, 10e-6], [Y_SMALL0 + r1 + r2 + gap, Y_SMALL0]
+    cfg = load_config({"physics": {"ionic_strength": 1.0, "gravity": 0.0, "lubrication": "honig"},
+                       "particles": {"num_particles": 2, "diameter_min": D_SMALL, "diameter_max": D_BIG,
+                                     "initial_state_csv": _csv(tmp_path, x, y, [D_BIG, D_SMALL])},
+                       "domain": {"box_width": 20e-6, "box_height": 40e-6}})
+    initial = make_initial_state(cfg)
+    xs, ys = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
+    p, b, w, _ = run._setup(cfg, initial, xs, ys, np.arange(2, dtype=np.int64), np.ones(2, np.bool_),
+                            np.full(2, np.nan))
+    assert p.cutoff > gap / 0.8
+    nl = heun.neighbour_list(b, p, b.label, 0)
+    clusters.cluster_geometry(b, b.x, b.y, w.rig, True)
+    w.rig.fx[:], w.rig.fy[:] = 0.0, 0.0
+    pair_rate = heun.pair_forces(b, b.x, b.y, w.rig.mobility, nl, p, w.rig.fx, w.rig.fy, nl.capture,
+                                 run.force_chunks(2, 1), True)[0]
+    clusters.cluster_velocities(b, b.x, b.y, w.rig, True)
+    rate = max(pair_rate, heun.lubricate(b, b.x, b.y, w.rig, nl, p, True))  # as heun.cluster_step
+
+    ph = cfg.physics
+    debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
+    mobility = 1 / (6 * np.pi * ph.viscosity * r1) + 1 / (6 * np.pi * ph.viscosity * r2)
+
+    def force(h):
+        return float(forces.net_force(h, r1, r2, ph.surface_potential, ph.surface_potential, debye_length=debye,
+                                      hamaker_constant=ph.hamaker_constant, temperature=ph.temperature,
+                                      relative_permittivity=ph.relative_permittivity, born_gap=ph.born_gap,
+                                      born_stiffness=ph.born_stiffness))
+
+    def closing_speed(h):
+        return mobility * force(h) / honig_beta(h, r1, r2)
+
+    step = 1e-4 * gap
+    reference = abs(closing_speed(gap + step) - closing_speed(gap - step)) / (2 * step)
+    assert pair_rate == 0.0  # the pair loop leaves a lubricated pair's rate to the sweep
+    assert rate == pytest.approx(reference, rel=1e-4), (rate, reference)
+    # the two terms' sizes added, the step control before session 10: 1.3-2.7x larger here
+    d_beta = (1 / honig_beta(gap + step, r1, r2) - 1 / honig_beta(gap - step, r1, r2)) / (2 * step)
+    d_force = (force(gap + step) - force(gap - step)) / (2 * step)
+    bound = mobility * (abs(d_force) / honig_beta(gap, r1, r2) + abs(force(gap)) * abs(d_beta))
+    assert bound > 1.25 * reference
+    print(f"gap {gap * 1e9:g} nm: rate {rate:.6e} 1/s, reference {reference:.6e}, sum of sizes {bound / reference:.2f}x")

@@ -23,8 +23,8 @@ from claysed.engine.clusters import close_to_gap, merge_clusters
 from claysed.engine.faults import FAULT_BORN_PENETRATION, OK
 from claysed.engine.state import C_DEPOSITIONS, C_PRIMARY, C_SECONDARY
 from claysed.engine.laws import net_pair_force as _force
+from claysed.engine.neighbours import CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY
 
-CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY = 0, 1, 2
 _CAPTURE_SAMPLES = 8  # gaps sampled between the Born wall and the pair's gap on capture
 # A pair is at a force zero when its linearised distance to it, |F| / |dF/dgap|, is below
 # this fraction of the gap.  On a purely exponential repulsive flank that distance is the

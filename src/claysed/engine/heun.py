@@ -186,8 +186,8 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
     if status != OK:
         return 0.0, status
     cluster_velocities(b, b.x, b.y, w.rig, singletons)
-    if p.lubrication:  # the pair loop's rate has each lubricated pair's m |dF/dgap| / beta; add |w| |d(1/beta)/dgap|
-        rate += lubricate(b, b.x, b.y, w.rig, nl, p, singletons)
+    if p.lubrication:  # the lubricated pairs' rates come from the sweep, which knows their closing speeds
+        rate = max(rate, lubricate(b, b.x, b.y, w.rig, nl, p, singletons))
         member_velocities(b, b.x, b.y, w.rig, w.rig.cfx, w.rig.cfy, w.rig.ctq, w.rig.vx, w.rig.vy, singletons)
     if p.dt_fixed > 0.0:
         dt = min(p.dt_fixed, t_end - t)

@@ -33,7 +33,7 @@ import math
 import numba
 import numpy as np
 
-from claysed.engine.neighbours import min_image
+from claysed.engine.neighbours import CAPTURE_SECONDARY, min_image
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
@@ -416,7 +416,8 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
     (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
     skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
     the largest |w| |d(1/beta)/dgap| before correction (1/s)."""
-    start, idx, label, radius, cx, cy, gaps = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap
+    start, idx, label, radius, cx, cy, gaps, capture, lub_slope = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy,
+                                                                   nl.gap, nl.capture, nl.lub_slope)
     largest = 0.0
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
@@ -433,7 +434,9 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
             if gap >= p.cutoff or gap < p.inner_gap:
                 continue
             beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
-            if beta == 1.0:
+            rated = not kicks and capture[t] != CAPTURE_SECONDARY  # (a secondary bond leaves the step control)
+            if beta == 1.0:  # (rounded to free draining at the taper's end)
+                largest = max(largest, abs(lub_slope[t])) if rated else largest
                 continue
             nx, ny = dx / dist, dy / dist
             ki, i1, i2, i3, i4 = mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4]
@@ -445,7 +448,8 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
             extra = kT_dt * (slope + (1.0 / beta - 1.0) / dist) if kicks else 0.0
             w, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m,
                             1.0 / beta, extra)
-            largest = max(largest, abs(w) * abs(slope))
+            if rated:  # d(w / beta)/dgap: the pair's own force through M F' / beta, beta's change through w
+                largest = max(largest, abs(lub_slope[t] + w * slope))
             fx, fy = f * nx, f * ny
             vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
             ux[cj], uy[cj], om[cj] = ux[cj] + vx, uy[cj] + vy, om[cj] + wz
@@ -491,9 +495,14 @@ def lubricate(b, x, y, r, nl, p, singletons):
     cutoff, in list order, loses the fraction 1 - 1/beta of its relative normal velocity
     through an equal and opposite force along its line of centres (each cluster moved by
     its own mobility).  Rates in r (effective-force form) are updated.  Returns the largest
-    |w| |d(1/beta)/dgap| over the pairs (w the pair's relative normal velocity before its
-    own dashpot): the part of a lubricated pair's relaxation rate that comes from beta's
-    change with the gap (:func:`lubricated_rate` has the rest)."""
+    relaxation rate of a lubricated pair, secondary bonds left out: |d(w / beta)/dgap| =
+    |M dF/dgap / beta + w d(1/beta)/dgap|, the derivative of its lubricated closing speed
+    with respect to its gap (w the pair's relative normal velocity before its own dashpot;
+    the first term is nl.lub_slope, left by the pair-force pass at these positions, which
+    leaves these pairs out of its own largest rate).  The two terms have opposite signs
+    for a pair closing under attraction, whose speed w / beta rises as it closes while
+    beta rises too: taking each term's size, as before session 10, overestimated the rate
+    up to 3x near contact and doubled the deterministic run's steps."""
     ux, uy, om, _, _, _ = _rates(b, r, 1.0, singletons)
     largest = _lubricated_sweep(b, x, y, r, nl, p, _mobilities(b, r), False, 0.0, ux, uy, om, ux, uy, om)
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
@@ -530,12 +539,12 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
 def lubricated_rate(gap, f, slope, r1, r2, mobility, cutoff):
     """(bond rate, step rate) (1/s) of a lubricated pair at ``gap`` with pair force ``f``,
     its slope ``slope`` = dF/dgap and summed mobility bound ``mobility``.  Its gap moves at
-    w/beta, w = mobility F + the rest (gravity, other pairs), so its relaxation rate is at
-    most mobility |dF/dgap|/beta + |w| |d(1/beta)/dgap|.  The step rate is the first term:
-    :func:`lubricate` returns the second from the pair's actual w, and the step control adds
-    them.  The bond rate, which the secondary-bond rule compares with secondary_bond_rate,
-    keeps the pair's own force in the second term: mobility (|dF/dgap|/beta + |F|
-    |d(1/beta)/dgap|)."""
+    w/beta, w = mobility F + the rest (gravity, other pairs), so its relaxation rate is
+    d(w/beta)/dgap = mobility dF/dgap / beta + w d(1/beta)/dgap.  The step rate is the
+    size of the first term: :func:`lubricate` adds the second, signed, from the pair's
+    actual w.  The bond rate, which the secondary-bond rule compares with
+    secondary_bond_rate, bounds both by the pair's own force: mobility (|dF/dgap|/beta +
+    |F| |d(1/beta)/dgap|)."""
     beta, inverse_slope = beta_and_slope(gap, r1, r2, cutoff)
     step = mobility * abs(slope) / beta
     return mobility * (abs(slope) / beta + abs(f) * abs(inverse_slope)), step

@@ -14,6 +14,11 @@ import numba
 import numpy as np
 
 
+#: Capture codes of a listed pair (Neighbours.capture), set by the pair-force pass
+#: (claysed.engine.bonds.capture_kind decides them).
+CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY = 0, 1, 2
+
+
 class Neighbours(NamedTuple):
     """Half Verlet list (pairs i < j) in CSR form, its transpose, per-pair work arrays and
     the positions it was built at."""
@@ -27,6 +32,8 @@ class Neighbours(NamedTuple):
     capture: np.ndarray  # uint8, per pair: capture code of the step's first force pass
     capture_p: np.ndarray  # uint8, per pair: codes of the corrector pass (ignored)
     gap: np.ndarray  # m, per pair: surface gap at the last force pass (inf beyond the cutoff or skipped)
+    lub_slope: np.ndarray  # 1/s, per pair: M dF/dgap / beta of the last force pass (deterministic lubrication
+    #                        only; empty otherwise): its own-force part of the lubricated gap's rate
     x_ref: np.ndarray  # m, positions at the build
     y_ref: np.ndarray  # m
 
@@ -310,8 +317,10 @@ def neighbour_list(b, p, group, capacity, bounds=None):
                                   p.periodic_y, capacity, bounds)
     tstart, tpair = transpose_neighbours(start, idx)
     m = idx.size
+    lubricated = p.lubrication and not p.brownian  # (the step control's per-pair rate)
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
-                      np.zeros(m, np.uint8), np.full(m, np.inf), b.x.copy(), b.y.copy())
+                      np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros(m if lubricated else 0), b.x.copy(),
+                      b.y.copy())
 
 
 @numba.njit(cache=True)

@@ -77,6 +77,10 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
             if p.lubrication:  # the pair relaxes through its Honig factor (claysed.engine.hydro)
                 rate, step_rate = lubricated_rate(gap, f, slope, radius[i], radius[j], mobility[i] + mobility[j],
                                                   p.cutoff)
+                # its step rate needs the pair's closing speed, which the lubrication sweep
+                # finds (hydro.lubricate): keep the own-force part, signed, for it
+                nl.lub_slope[t] = step_rate if slope >= 0.0 else -step_rate
+                step_rate = 0.0
             kind = CAPTURE_NONE  # the cheap tests here: capture_kind only for a pair that may bond
             if p.bonding and (gap < p.capture_gap or (slope < 0.0 and rate > p.secondary_rate)):
                 kind = capture_kind(gap, f, slope, rate, radius[i], radius[j], psi[i], psi[j], p)
