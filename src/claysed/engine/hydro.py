@@ -415,7 +415,9 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
     (ex, ey, eth) swept in the same pass with 1/sqrt(beta).  nl.gap must hold the gaps at
     (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
     skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
-    the largest |w| |d(1/beta)/dgap| before correction (1/s)."""
+    (without ``kicks``; 0 with them) the largest |nl.lub_slope + w d(1/beta)/dgap| over the
+    pairs not bonded secondarily, w taken before the pair's own dashpot (1/s: the step
+    rate of :func:`lubricate`)."""
     start, idx, label, radius, cx, cy, gaps, capture, lub_slope = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy,
                                                                    nl.gap, nl.capture, nl.lub_slope)
     largest = 0.0
