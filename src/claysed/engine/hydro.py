@@ -33,7 +33,7 @@ import math
 import numba
 import numpy as np
 
-from claysed.engine.neighbours import CAPTURE_SECONDARY, min_image
+from claysed.engine.neighbours import CAPTURE_SECONDARY, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_RATE, min_image
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
@@ -415,11 +415,12 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
     (ex, ey, eth) swept in the same pass with 1/sqrt(beta).  nl.gap must hold the gaps at
     (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
     skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
-    (without ``kicks``; 0 with them) the largest |nl.lub_slope + w d(1/beta)/dgap| over the
-    pairs not bonded secondarily, w taken before the pair's own dashpot (1/s: the step
+    (without ``kicks``; 0 with them) the largest |nl.lub[t, LUB_RATE] + w d(1/beta)/dgap|
+    over the pairs not bonded secondarily, w taken before the pair's own dashpot (1/s: the step
     rate of :func:`lubricate`)."""
-    start, idx, label, radius, cx, cy, gaps, capture, lub_slope = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy,
-                                                                   nl.gap, nl.capture, nl.lub_slope)
+    start, idx, label, radius, cx, cy, gaps, capture, lub = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap,
+                                                             nl.capture, nl.lub)
+    stored = lub.shape[0] > 0  # deterministic: the pair pass at (x, y) left each pair's geometry
     largest = 0.0
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
@@ -431,14 +432,17 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
                 continue
             dx = min_image(x[j] - x[i], p.box_w, p.periodic)
             dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
-            dist = math.sqrt(dx * dx + dy * dy)
-            gap = dist - radius[i] - radius[j]
-            if gap >= p.cutoff or gap < p.inner_gap:
-                continue
-            beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
+            if stored:  # (the same bits as computing them here)
+                gap, dist, beta, slope = gaps[t], lub[t, LUB_DIST], lub[t, LUB_BETA], lub[t, LUB_DBETA]
+            else:
+                dist = math.sqrt(dx * dx + dy * dy)
+                gap = dist - radius[i] - radius[j]
+                if gap >= p.cutoff or gap < p.inner_gap:
+                    continue
+                beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
             rated = not kicks and capture[t] != CAPTURE_SECONDARY  # (a secondary bond leaves the step control)
             if beta == 1.0:  # (rounded to free draining at the taper's end)
-                largest = max(largest, abs(lub_slope[t])) if rated else largest
+                largest = max(largest, abs(lub[t, LUB_RATE])) if rated else largest
                 continue
             nx, ny = dx / dist, dy / dist
             ki, i1, i2, i3, i4 = mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4]
@@ -451,7 +455,7 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
             w, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m,
                             1.0 / beta, extra)
             if rated:  # d(w / beta)/dgap: the pair's own force through M F' / beta, beta's change through w
-                largest = max(largest, abs(lub_slope[t] + w * slope))
+                largest = max(largest, abs(lub[t, LUB_RATE] + w * slope))
             fx, fy = f * nx, f * ny
             vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
             ux[cj], uy[cj], om[cj] = ux[cj] + vx, uy[cj] + vy, om[cj] + wz
@@ -500,7 +504,7 @@ def lubricate(b, x, y, r, nl, p, singletons):
     relaxation rate of a lubricated pair, secondary bonds left out: |d(w / beta)/dgap| =
     |M dF/dgap / beta + w d(1/beta)/dgap|, the derivative of its lubricated closing speed
     with respect to its gap (w the pair's relative normal velocity before its own dashpot;
-    the first term is nl.lub_slope, left by the pair-force pass at these positions, which
+    the first term is nl.lub[t, LUB_RATE], left by the pair-force pass at these positions, which
     leaves these pairs out of its own largest rate).  The two terms have opposite signs
     for a pair closing under attraction, whose speed w / beta rises as it closes while
     beta rises too: taking each term's size, as before session 10, overestimated the rate
@@ -539,9 +543,10 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
 
 @numba.njit(cache=True)
 def lubricated_rate(gap, f, slope, r1, r2, mobility, cutoff):
-    """(bond rate, step rate) (1/s) of a lubricated pair at ``gap`` with pair force ``f``,
-    its slope ``slope`` = dF/dgap and summed mobility bound ``mobility``.  Its gap moves at
-    w/beta, w = mobility F + the rest (gravity, other pairs), so its relaxation rate is
+    """(bond rate, step rate (1/s), beta, d(1/beta)/dgap (1/m)) of a lubricated pair at
+    ``gap`` with pair force ``f``, its slope ``slope`` = dF/dgap and summed mobility bound
+    ``mobility``.  Its gap moves at w/beta, w = mobility F + the rest (gravity, other
+    pairs), so its relaxation rate is
     d(w/beta)/dgap = mobility dF/dgap / beta + w d(1/beta)/dgap.  The step rate is the
     size of the first term: :func:`lubricate` adds the second, signed, from the pair's
     actual w.  The bond rate, which the secondary-bond rule compares with
@@ -549,4 +554,4 @@ def lubricated_rate(gap, f, slope, r1, r2, mobility, cutoff):
     |F| |d(1/beta)/dgap|)."""
     beta, inverse_slope = beta_and_slope(gap, r1, r2, cutoff)
     step = mobility * abs(slope) / beta
-    return mobility * (abs(slope) / beta + abs(f) * abs(inverse_slope)), step
+    return mobility * (abs(slope) / beta + abs(f) * abs(inverse_slope)), step, beta, inverse_slope

@@ -17,6 +17,10 @@ import numpy as np
 #: Capture codes of a listed pair (Neighbours.capture), set by the pair-force pass
 #: (claysed.engine.bonds.capture_kind decides them).
 CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY = 0, 1, 2
+#: Columns of Neighbours.lub, a lubricated pair's row left by the deterministic pair-force
+#: pass for the lubrication sweep at the same positions: m dF/dgap / beta (signed, 1/s),
+#: beta, d(1/beta)/dgap (1/m) and the centre distance (m).
+LUB_RATE, LUB_BETA, LUB_DBETA, LUB_DIST = 0, 1, 2, 3
 
 
 class Neighbours(NamedTuple):
@@ -32,8 +36,8 @@ class Neighbours(NamedTuple):
     capture: np.ndarray  # uint8, per pair: capture code of the step's first force pass
     capture_p: np.ndarray  # uint8, per pair: codes of the corrector pass (ignored)
     gap: np.ndarray  # m, per pair: surface gap at the last force pass (inf beyond the cutoff or skipped)
-    lub_slope: np.ndarray  # 1/s, per pair: M dF/dgap / beta of the last force pass (deterministic lubrication
-    #                        only; empty otherwise): its own-force part of the lubricated gap's rate
+    lub: np.ndarray  # (pairs, 4), per pair in the cutoff: the LUB_* columns of the last force pass
+    #                  (deterministic lubrication only; no rows otherwise)
     x_ref: np.ndarray  # m, positions at the build
     y_ref: np.ndarray  # m
 
@@ -317,9 +321,9 @@ def neighbour_list(b, p, group, capacity, bounds=None):
                                   p.periodic_y, capacity, bounds)
     tstart, tpair = transpose_neighbours(start, idx)
     m = idx.size
-    lubricated = p.lubrication and not p.brownian  # (the step control's per-pair rate)
+    lubricated = p.lubrication and not p.brownian  # (the rows of the lubricated pairs)
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
-                      np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros(m if lubricated else 0), b.x.copy(),
+                      np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 4)), b.x.copy(),
                       b.y.copy())
 
 

@@ -21,7 +21,7 @@ import numpy as np
 from claysed.engine.bonds import CAPTURE_NONE, CAPTURE_SECONDARY, capture_kind
 from claysed.engine.hydro import lubricated_rate
 from claysed.engine.laws import net_pair_force
-from claysed.engine.neighbours import min_image, pair_of
+from claysed.engine.neighbours import LUB_BETA, LUB_DBETA, LUB_DIST, LUB_RATE, min_image, pair_of
 
 
 @numba.njit(cache=True)
@@ -75,11 +75,14 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
             rate = abs(slope) * (mobility[i] + mobility[j])
             step_rate = rate
             if p.lubrication:  # the pair relaxes through its Honig factor (claysed.engine.hydro)
-                rate, step_rate = lubricated_rate(gap, f, slope, radius[i], radius[j], mobility[i] + mobility[j],
-                                                  p.cutoff)
+                rate, step_rate, beta, inverse_slope = lubricated_rate(gap, f, slope, radius[i], radius[j],
+                                                                       mobility[i] + mobility[j], p.cutoff)
                 # its step rate needs the pair's closing speed, which the lubrication sweep
-                # finds (hydro.lubricate): keep the own-force part, signed, for it
-                nl.lub_slope[t] = step_rate if slope >= 0.0 else -step_rate
+                # finds (hydro.lubricate): keep the own-force part, signed, for it, with the
+                # geometry the sweep would compute again at these positions
+                lub = nl.lub
+                lub[t, LUB_RATE] = step_rate if slope >= 0.0 else -step_rate
+                lub[t, LUB_BETA], lub[t, LUB_DBETA], lub[t, LUB_DIST] = beta, inverse_slope, dist
                 step_rate = 0.0
             kind = CAPTURE_NONE  # the cheap tests here: capture_kind only for a pair that may bond
             if p.bonding and (gap < p.capture_gap or (slope < 0.0 and rate > p.secondary_rate)):
