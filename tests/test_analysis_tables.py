@@ -117,6 +117,19 @@ def test_analysis_ignores_engine_aggregate_id():
     pd.testing.assert_frame_equal(agg, agg2)
 
 
+def test_trajectory_periodic_in_y_is_refused_by_the_tables():
+    # the tables unwrap aggregates across x only: a periodic-y run (DLCA) must not get
+    # silently split aggregates; the error names the setting
+    hx, hy = hexagon(4e-6, 5e-6)
+    ds = make_trajectory(hx[None], hy[None], np.full(7, R), [0.0], 12e-6)
+    agg, _ = analyse_dataset(ds)
+    ds.attrs["periodic_y"] = 0  # a run with a floor or a top wall: the same tables
+    pd.testing.assert_frame_equal(analyse_dataset(ds)[0], agg)
+    ds.attrs["periodic_y"] = 1
+    with pytest.raises(ConfigError, match="top_boundary"):
+        analyse_dataset(ds)
+
+
 def test_cli_end_to_end(tmp_path, capsys):
     # two frames: a hexagon across the seam plus a pair 5 Å apart plus a lone disc
     W = 12e-6

@@ -88,6 +88,11 @@ def analyse_dataset(ds, run: str = "", gap_threshold: float = DEFAULT_GAP_THRESH
     """
     check_density_definition(density_definition)
     check_aggregate_source(aggregate_source)
+    if int(_attr(ds, "periodic_y", 0)):
+        # the tables unwrap aggregates across the x period only: across the y seam an
+        # aggregate would be split, and its fitted size and density wrong
+        raise ConfigError("the trajectory is periodic in y (domain.top_boundary: periodic); the aggregate tables "
+                          "handle a periodic x only: use claysed.analysis.fractal.trajectory_clusters for such runs")
     aggregate_id = None
     if aggregate_source == "engine":
         if "aggregate_id" not in ds:
