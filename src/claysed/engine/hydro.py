@@ -416,8 +416,8 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
     (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
     skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
     (without ``kicks``; 0 with them) the largest |nl.lub[t, LUB_RATE] + w d(1/beta)/dgap|
-    over the pairs not bonded secondarily, w taken before the pair's own dashpot (1/s: the step
-    rate of :func:`lubricate`)."""
+    over the pairs not bonded secondarily, w taken before the pair's own dashpot (1/s:
+    the step rate of :func:`lubricate`)."""
     start, idx, label, radius, cx, cy, gaps, capture, lub = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap,
                                                              nl.capture, nl.lub)
     stored = lub.shape[0] > 0  # deterministic: the pair pass at (x, y) left each pair's geometry
@@ -504,8 +504,8 @@ def lubricate(b, x, y, r, nl, p, singletons):
     relaxation rate of a lubricated pair, secondary bonds left out: |d(w / beta)/dgap| =
     |M dF/dgap / beta + w d(1/beta)/dgap|, the derivative of its lubricated closing speed
     with respect to its gap (w the pair's relative normal velocity before its own dashpot;
-    the first term is nl.lub[t, LUB_RATE], left by the pair-force pass at these positions, which
-    leaves these pairs out of its own largest rate).  The two terms have opposite signs
+    the first term is nl.lub[t, LUB_RATE], left by the pair-force pass at these positions,
+    which leaves these pairs out of its own largest rate).  The two terms have opposite signs
     for a pair closing under attraction, whose speed w / beta rises as it closes while
     beta rises too: taking each term's size, as before session 10, overestimated the rate
     up to 3x near contact and doubled the deterministic run's steps."""
