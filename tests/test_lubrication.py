@@ -224,7 +224,8 @@ def test_step_rate_of_a_lubricated_pair_is_the_derivative_of_its_closing_speed(t
     pair_rate = heun.pair_forces(b, b.x, b.y, w.rig.mobility, nl, p, w.rig.fx, w.rig.fy, nl.capture,
                                  run.force_chunks(2, 1), True)[0]
     clusters.cluster_velocities(b, b.x, b.y, w.rig, True)
-    rate = max(pair_rate, heun.lubricate(b, b.x, b.y, w.rig, nl, p, True))  # as heun.cluster_step
+    counters = np.zeros(engine_state.NUM_COUNTERS, np.int64)
+    rate = max(pair_rate, heun.lubricate(b, b.x, b.y, w.rig, nl, p, True, counters))  # as heun.cluster_step
 
     ph = cfg.physics
     debye = float(electrolyte.debye_length(ph.ionic_strength, ph.temperature, ph.relative_permittivity))
@@ -249,3 +250,85 @@ def test_step_rate_of_a_lubricated_pair_is_the_derivative_of_its_closing_speed(t
     bound = mobility * (abs(d_force) / honig_beta(gap, r1, r2) + abs(force(gap)) * abs(d_beta))
     assert bound > 1.25 * reference
     print(f"gap {gap * 1e9:g} nm: rate {rate:.6e} 1/s, reference {reference:.6e}, sum of sizes {bound / reference:.2f}x")
+
+
+def test_many_body_dashpots_solve_the_pairwise_resistance_problem(tmp_path):
+    # Deterministic lubrication adds, for every pair of clusters inside the cutoff, a dashpot
+    # of coefficient (beta - 1) / m_p along its line of centres (m_p the pair's normal
+    # mobility): for two bodies exactly the Honig relative mobility.  For many bodies the
+    # engine's rates must solve (R + sum_p c_p G_p G_p^T) U = R U_free, R the clusters'
+    # free-draining resistance, G_p the pair's normal Jacobian.  Here that system is
+    # assembled densely over all pairs in numpy (honig_beta, the clusters' drag, drag centre
+    # and rotational drag from the engine's geometry pass) and solved by numpy.linalg.
+    # The configuration holds what a single Gauss-Seidel sweep got wrong (session 11): a
+    # near-contact pair (1.6 nm, beta ~ 45) whose members also have far pairs listed before it.
+    from claysed.engine import clusters, heun, run, walls
+    from claysed.engine import state as engine_state
+    from claysed.engine.initial import make_initial_state
+
+    def at(k, gap, direction, radius):  # a centre at ``gap`` from sphere k along ``direction``
+        u = np.asarray(direction, float) / np.hypot(*direction)
+        return np.array(centres[k]) + (radii[k] + radius + gap) * u
+
+    radii, centres = [86e-9], [np.array([10e-6, 10e-6])]
+    for k, gap, direction, radius in [(0, 1.6e-9, (0.747, 0.665), 393e-9), (0, 120e-9, (-1.0, 0.2), 250e-9),
+                                      (1, 300e-9, (0.3, 1.0), 300e-9), (0, 25e-9, (0.1, -1.0), 150e-9),
+                                      (4, 0.8e-9, (1.0, -1.0), 200e-9)]:
+        centres.append(at(k, gap, direction, radius))
+        radii.append(radius)
+    n = len(radii)
+    xy = np.array(centres)
+    cfg = load_config({"physics": {"ionic_strength": 1.0, "lubrication": "honig"},
+                       "particles": {"num_particles": n, "diameter_min": 2 * min(radii), "diameter_max": 2 * max(radii),
+                                     "initial_state_csv": _csv(tmp_path, xy[:, 0], xy[:, 1], 2 * np.array(radii))},
+                       "domain": {"box_width": 40e-6, "box_height": 40e-6}})
+    initial = make_initial_state(cfg)
+    label = np.arange(n, dtype=np.int64)
+    label[5] = 4  # particles 4 and 5: one rigid doublet
+    p, b, w, _ = run._setup(cfg, initial, initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy(),
+                            label, np.ones(n, np.bool_), np.full(n, np.nan))
+    r = w.rig
+    nl = heun.neighbour_list(b, p, b.label, 0)
+    clusters.cluster_geometry(b, b.x, b.y, r, False)
+    walls.external_forces(b, r.fx, r.fy)
+    heun.pair_forces(b, b.x, b.y, r.mobility, nl, p, r.fx, r.fy, nl.capture, run.force_chunks(n, 1), True)
+    clusters.cluster_velocities(b, b.x, b.y, r, False)
+    roots = np.flatnonzero(b.label == np.arange(n))
+    free = np.concatenate([[r.cfx[c] / r.czeta[c], r.cfy[c] / r.czeta[c], r.ctq[c] / r.cxi[c]] for c in roots])
+    counters = np.zeros(engine_state.NUM_COUNTERS, np.int64)
+    heun.lubricate(b, b.x, b.y, r, nl, p, False, counters)
+    assert counters[engine_state.C_LUB_UNCONVERGED] == 0
+    engine = np.concatenate([[r.cfx[c] / r.czeta[c], r.cfy[c] / r.czeta[c], r.ctq[c] / r.cxi[c]] for c in roots])
+
+    # the dense system, every pair of particles in different clusters within the cutoff
+    block = {c: 3 * k for k, c in enumerate(roots)}
+    resistance = np.diag(np.concatenate([[r.czeta[c], r.czeta[c], r.cxi[c]] for c in roots]))
+    total, pairs = resistance.copy(), 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            ci, cj = b.label[i], b.label[j]
+            d = np.array([b.x[j] - b.x[i], b.y[j] - b.y[i]])
+            gap = np.hypot(*d) - b.radius[i] - b.radius[j]
+            if ci == cj or gap >= p.cutoff:
+                continue
+            assert gap < 0.8 * p.cutoff  # untapered: beta is honig_beta
+            nx, ny = d / np.hypot(*d)
+            g = np.zeros(resistance.shape[0])
+            for c, k, sign in ((ci, i, -1.0), (cj, j, 1.0)):
+                arm = (b.x[k] - r.cx[c]) * ny - (b.y[k] - r.cy[c]) * nx
+                g[block[c]:block[c] + 3] += sign * np.array([nx, ny, arm])
+            m_p = g @ np.linalg.solve(resistance, g)
+            total += (honig_beta(gap, b.radius[i], b.radius[j]) - 1.0) / m_p * np.outer(g, g)
+            pairs += 1
+    assert pairs >= 6
+    dense = np.linalg.solve(total, resistance @ free)
+    scale = np.abs(dense).reshape(-1, 3).max(axis=0)  # per rate kind: translation and rotation
+    error = np.abs(engine - dense).reshape(-1, 3) / scale
+    assert error.max() < 1e-6, error
+    # the near-contact pair (0, 1) closes at about its two-body speed / beta, not reversed
+    def normal(u, c0, c1):
+        e = (xy[1] - xy[0]) / np.hypot(*(xy[1] - xy[0]))
+        return (u[block[c1]:block[c1] + 2] - u[block[c0]:block[c0] + 2]) @ e
+    assert normal(dense, 0, 1) < 0.0 and normal(engine, 0, 1) < 0.0
+    print(f"{pairs} pairs, {counters[engine_state.C_LUB_SWEEPS]} sweeps; largest error {error.max():.2e} of the largest rate of its kind; the near pair "
+          f"closes at {normal(engine, 0, 1):.4e} m/s (free draining {normal(free, 0, 1):.4e})")

@@ -146,7 +146,7 @@ def _accept_rates(b, r, q):
 
 
 @numba.njit(cache=True)
-def heun_step(b, p, w, nl, dt, singletons, bounds):
+def heun_step(b, p, w, nl, dt, singletons, bounds, counters):
     """Heun (explicit trapezoidal) step of every cluster: an Euler predictor, forces again
     at the predicted positions, then one exact rigid move from the start with the averaged
     V and omega.  w.rig holds the start's geometry and rates.
@@ -166,7 +166,7 @@ def heun_step(b, p, w, nl, dt, singletons, bounds):
     pair_forces(b, xp, yp, q.mobility, nl, p, q.fx, q.fy, nl.capture_p, bounds, True)
     cluster_velocities(b, xp, yp, q, singletons)
     if p.lubrication:
-        lubricate(b, xp, yp, q, nl, p, singletons)
+        lubricate(b, xp, yp, q, nl, p, singletons, counters)
     _average_rates(b, r, q)
     member_velocities(b, b.x, b.y, r, q.cfx, q.cfy, q.ctq, q.vx, q.vy, singletons)
     dt_corrector, ci, cj, cgap = displacement_limit(b, b.x, b.y, nl, q.vx, q.vy, p, dt * _CORRECTOR_SLACK)
@@ -187,7 +187,7 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
         return 0.0, status
     cluster_velocities(b, b.x, b.y, w.rig, singletons)
     if p.lubrication:  # the lubricated pairs' rates come from the sweep, which knows their closing speeds
-        rate = max(rate, lubricate(b, b.x, b.y, w.rig, nl, p, singletons))
+        rate = max(rate, lubricate(b, b.x, b.y, w.rig, nl, p, singletons, counters))
         member_velocities(b, b.x, b.y, w.rig, w.rig.cfx, w.rig.cfy, w.rig.ctq, w.rig.vx, w.rig.vy, singletons)
     if p.dt_fixed > 0.0:
         dt = min(p.dt_fixed, t_end - t)
@@ -198,7 +198,7 @@ def cluster_step(b, p, w, nl, rate, closest, t, t_end, singletons, bounds, count
         if dt < p.dt_min and t + dt < t_end:
             fault[0], fault[4] = t, dt
             return dt, FAULT_STEP_COLLAPSE
-        dt_corrector, ci, cj, cgap = heun_step(b, p, w, nl, dt, singletons, bounds)
+        dt_corrector, ci, cj, cgap = heun_step(b, p, w, nl, dt, singletons, bounds, counters)
         if dt_corrector == np.inf:
             return dt, OK
         counters[C_CORRECTOR_REJECTED] += 1

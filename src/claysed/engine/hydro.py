@@ -33,8 +33,15 @@ import math
 import numba
 import numpy as np
 
-from claysed.engine.neighbours import CAPTURE_SECONDARY, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_RATE, min_image
+from claysed.engine.neighbours import CAPTURE_SECONDARY, DASH_COLUMNS, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE, LUB_RATE, min_image
+from claysed.engine.state import C_LUB_SWEEPS, C_LUB_UNCONVERGED
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
+
+# Deterministic lubrication's dashpot system (lubricate): a solve ends when no pair's
+# relative normal velocity changes by more than this fraction of itself in a sweep; a
+# solve that has not converged after SWEEP_LIMIT sweeps is counted, and its last sweep kept.
+SWEEP_TOLERANCE = 1e-6
+SWEEP_LIMIT = 1000
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
 # the interaction cutoff and the cutoff: beyond the cutoff no pair is listed, and a jump of
@@ -405,23 +412,20 @@ def _dashpot(uxi, uyi, omi, uxj, uyj, omj, nx, ny, rix, riy, rjx, rjy, m, keep, 
 
 
 @numba.njit(cache=True)
-def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, eth):
-    """One Gauss-Seidel sweep of pair dashpots, in list order, over the listed pairs of two
-    clusters, not both deposited, with inner_gap <= gap < cutoff and beta > 1: pair k's
-    relative normal velocity w of the rates (ux, uy, om) becomes w / beta through an equal
-    and opposite force along its line of centres, each cluster moved by its own mobility
-    (``mob``: :func:`_mobilities`).  With ``kicks`` (displacements over a step), plus the
-    divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) times m, and the noise
-    (ex, ey, eth) swept in the same pass with 1/sqrt(beta).  nl.gap must hold the gaps at
-    (x, y), as the pair-force pass at these positions leaves them (inf for a pair it
-    skipped): a pair whose gap there is beyond the cutoff is passed over unread.  Returns
-    (without ``kicks``; 0 with them) the largest |nl.lub[t, LUB_RATE] + w d(1/beta)/dgap|
-    over the pairs not bonded secondarily, w taken before the pair's own dashpot (1/s:
-    the step rate of :func:`lubricate`)."""
-    start, idx, label, radius, cx, cy, gaps, capture, lub = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap,
-                                                             nl.capture, nl.lub)
-    stored = lub.shape[0] > 0  # deterministic: the pair pass at (x, y) left each pair's geometry
-    largest = 0.0
+def _lubricated_sweep(b, x, y, r, nl, p, mob, kT_dt, ux, uy, om, ex, ey, eth):
+    """Brownian mode: one sweep of pair dashpots, in list order, over the listed pairs of
+    two clusters, not both deposited, with inner_gap <= gap < cutoff and beta > 1, applied
+    to a step's displacements: pair k's relative normal drift w of (ux, uy, om) becomes
+    w / beta plus the divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) times m,
+    and its relative normal noise of (ex, ey, eth) becomes 1/sqrt(beta) of itself, through
+    equal and opposite displacements along its line of centres, each cluster moved by its
+    own mobility (``mob``: :func:`_mobilities`).  For two bodies that is the exact
+    Euler-Maruyama step of the lubricated pair; for more it is the pair-by-pair
+    superposition of docs/engine.md (deterministic mode solves its dashpot system instead:
+    :func:`lubricate`).  nl.gap must hold the gaps at (x, y), as the pair-force pass at
+    these positions leaves them (inf for a pair it skipped): a pair whose gap there is
+    beyond the cutoff is passed over unread."""
+    start, idx, label, radius, cx, cy, gaps = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
             if gaps[t] >= p.cutoff:
@@ -432,17 +436,12 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
                 continue
             dx = min_image(x[j] - x[i], p.box_w, p.periodic)
             dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
-            if stored:  # (the same bits as computing them here)
-                gap, dist, beta, slope = gaps[t], lub[t, LUB_DIST], lub[t, LUB_BETA], lub[t, LUB_DBETA]
-            else:
-                dist = math.sqrt(dx * dx + dy * dy)
-                gap = dist - radius[i] - radius[j]
-                if gap >= p.cutoff or gap < p.inner_gap:
-                    continue
-                beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
-            rated = not kicks and capture[t] != CAPTURE_SECONDARY  # (a secondary bond leaves the step control)
+            dist = math.sqrt(dx * dx + dy * dy)
+            gap = dist - radius[i] - radius[j]
+            if gap >= p.cutoff or gap < p.inner_gap:
+                continue
+            beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
             if beta == 1.0:  # (rounded to free draining at the taper's end)
-                largest = max(largest, abs(lub[t, LUB_RATE])) if rated else largest
                 continue
             nx, ny = dx / dist, dy / dist
             ki, i1, i2, i3, i4 = mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4]
@@ -451,25 +450,115 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kicks, kT_dt, ux, uy, om, ex, ey, 
             m = _normal(ki, i1, i2, i3, i4, rix, riy, nx, ny) + _normal(kj, j1, j2, j3, j4, rjx, rjy, nx, ny)
             if m == 0.0:
                 continue
-            extra = kT_dt * (slope + (1.0 / beta - 1.0) / dist) if kicks else 0.0
-            w, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m,
-                            1.0 / beta, extra)
-            if rated:  # d(w / beta)/dgap: the pair's own force through M F' / beta, beta's change through w
-                largest = max(largest, abs(lub[t, LUB_RATE] + w * slope))
+            extra = kT_dt * (slope + (1.0 / beta - 1.0) / dist)
+            _, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m, 1.0 / beta,
+                            extra)
             fx, fy = f * nx, f * ny
             vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
             ux[cj], uy[cj], om[cj] = ux[cj] + vx, uy[cj] + vy, om[cj] + wz
             vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
             ux[ci], uy[ci], om[ci] = ux[ci] + vx, uy[ci] + vy, om[ci] + wz
-            if not kicks:
-                continue
-            w, f = _dashpot(ex[ci], ey[ci], eth[ci], ex[cj], ey[cj], eth[cj], nx, ny, rix, riy, rjx, rjy, m,
+            _, f = _dashpot(ex[ci], ey[ci], eth[ci], ex[cj], ey[cj], eth[cj], nx, ny, rix, riy, rjx, rjy, m,
                             1.0 / math.sqrt(beta), 0.0)
             fx, fy = f * nx, f * ny
             vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
             ex[cj], ey[cj], eth[cj] = ex[cj] + vx, ey[cj] + vy, eth[cj] + wz
             vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
             ex[ci], ey[ci], eth[ci] = ex[ci] + vx, ey[ci] + vy, eth[ci] + wz
+
+# columns of Neighbours.dash, one row per pair of the deterministic dashpot system
+# (_dashpot_system): the unit normal, the lever arms' n components (rho x n) of i and j,
+# the velocity responses (vx, vy, omega) of i's and j's cluster to a unit force along n at
+# the member, the pair's normal mobility m, 1 - 1/beta, d(1/beta)/dgap, its own-force
+# rate term (nl.lub LUB_RATE; NaN for a secondary bond, which leaves the step control)
+# and its dashpot force f (on j along n)
+D_NX, D_NY, D_AI, D_AJ, D_RI, D_RJ, D_M, D_GAIN, D_KEEP, D_SLOPE, D_RATE, D_F = 0, 1, 2, 3, 4, 7, 10, 11, 12, 13, 14, 15
+
+
+@numba.njit(cache=True)
+def _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om):
+    """Deterministic mode: the pairs of the dashpot system of :func:`lubricate` into
+    nl.dash rows 0..count-1 (D_* columns) and nl.dashc (cluster of i, of j, list index t),
+    in list order: the listed pairs of two clusters, not both deposited, with gap < cutoff
+    and beta > 1, geometry from the pair pass at (x, y) (nl.lub).  Each starts from the
+    force it had when the list last solved (nl.lub LUB_FORCE, 0 after a build), applied to
+    the rates (ux, uy, om).  Returns (count, the largest |LUB_RATE| of the pairs at beta = 1,
+    which have no dashpot)."""
+    start, idx, label, cx, cy, gaps, capture, lub, dash, dashc = (nl.start, nl.idx, b.label, r.cx, r.cy, nl.gap,
+                                                                  nl.capture, nl.lub, nl.dash, nl.dashc)
+    count, largest = 0, 0.0
+    for i in range(x.size):
+        for t in range(start[i], start[i + 1]):
+            if gaps[t] >= p.cutoff:
+                continue
+            j = idx[t]
+            ci, cj = label[i], label[j]
+            if ci == cj or (mob[ci, 0] == _DEPOSITED and mob[cj, 0] == _DEPOSITED):
+                continue
+            rated = capture[t] != CAPTURE_SECONDARY
+            if lub[t, LUB_BETA] == 1.0:  # (rounded to free draining at the taper's end)
+                largest = max(largest, abs(lub[t, LUB_RATE])) if rated else largest
+                continue
+            dist = lub[t, LUB_DIST]
+            nx, ny = min_image(x[j] - x[i], p.box_w, p.periodic) / dist, min_image(y[j] - y[i], p.box_h, p.periodic_y) / dist
+            ai, aj = (x[i] - cx[ci]) * ny - (y[i] - cy[ci]) * nx, (x[j] - cx[cj]) * ny - (y[j] - cy[cj]) * nx
+            vix, viy, wi = _times(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], nx, ny, ai)
+            vjx, vjy, wj = _times(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], nx, ny, aj)
+            m = vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
+            if m == 0.0:
+                continue
+            k, f, keep = count, lub[t, LUB_FORCE], 1.0 / lub[t, LUB_BETA]
+            dash[k, D_NX], dash[k, D_NY], dash[k, D_AI], dash[k, D_AJ], dash[k, D_M] = nx, ny, ai, aj, m
+            dash[k, D_RI], dash[k, D_RI + 1], dash[k, D_RI + 2] = vix, viy, wi
+            dash[k, D_RJ], dash[k, D_RJ + 1], dash[k, D_RJ + 2] = vjx, vjy, wj
+            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_SLOPE], dash[k, D_F] = (1.0 - keep) / m, keep, lub[t, LUB_DBETA], f
+            dash[k, D_RATE] = lub[t, LUB_RATE] if rated else np.nan
+            dashc[count, 0], dashc[count, 1], dashc[count, 2] = ci, cj, t
+            ux[cj], uy[cj], om[cj] = ux[cj] + vjx * f, uy[cj] + vjy * f, om[cj] + wj * f
+            ux[ci], uy[ci], om[ci] = ux[ci] - vix * f, uy[ci] - viy * f, om[ci] - wi * f
+            count += 1
+    return count, largest
+
+
+@numba.njit(cache=True)
+def _dashpot_pass(dash, dashc, count, ux, uy, om):
+    """One Gauss-Seidel sweep of the dashpot system (rows 0..count-1 of :func:`_dashpot_system`)
+    over the rates (ux, uy, om): each pair's force becomes the one that leaves it w_own / beta,
+    w_own its relative normal velocity without its own dashpot, given the other pairs' current
+    forces.  The rows are taken from the two halves in turn (k = 0, h, 1, h + 1, ...): pairs
+    of one row of the list share a cluster, and each waits for the last one's update, while
+    two halves give two independent chains.  Returns the largest change of a pair's
+    relative normal velocity, |m df|, over its new value |w_own| / beta."""
+    change, half = 0.0, (count + 1) >> 1
+    for kk in range(count):
+        k = (kk >> 1) + (kk & 1) * half
+        ci, cj = dashc[k, 0], dashc[k, 1]
+        nx, ny, m, old = dash[k, D_NX], dash[k, D_NY], dash[k, D_M], dash[k, D_F]
+        w = (ux[cj] * nx + uy[cj] * ny + om[cj] * dash[k, D_AJ]) - (ux[ci] * nx + uy[ci] * ny + om[ci] * dash[k, D_AI])
+        own = w - m * old
+        df = -dash[k, D_GAIN] * own - old
+        dash[k, D_F] = old + df
+        ux[cj], uy[cj], om[cj] = ux[cj] + dash[k, D_RJ] * df, uy[cj] + dash[k, D_RJ + 1] * df, om[cj] + dash[k, D_RJ + 2] * df
+        ux[ci], uy[ci], om[ci] = ux[ci] - dash[k, D_RI] * df, uy[ci] - dash[k, D_RI + 1] * df, om[ci] - dash[k, D_RI + 2] * df
+        speed = abs(own) * dash[k, D_KEEP]  # the pair's new |w|
+        if abs(m * df) > change * speed:
+            change = abs(m * df) / speed if speed > 0.0 else np.inf
+    return change
+
+
+@numba.njit(cache=True)
+def _dashpot_rates(dash, dashc, count, lub, ux, uy, om):
+    """The largest step rate |LUB_RATE + w_own d(1/beta)/dgap| of the solved system's pairs
+    not bonded secondarily (w_own: the pair's relative normal velocity without its own
+    dashpot); each pair's force is kept in nl.lub (LUB_FORCE) as the next solve's start."""
+    largest = 0.0
+    for k in range(count):
+        ci, cj, nx, ny = dashc[k, 0], dashc[k, 1], dash[k, D_NX], dash[k, D_NY]
+        w = (ux[cj] * nx + uy[cj] * ny + om[cj] * dash[k, D_AJ]) - (ux[ci] * nx + uy[ci] * ny + om[ci] * dash[k, D_AI])
+        lub[dashc[k, 2], LUB_FORCE] = dash[k, D_F]
+        rate = dash[k, D_RATE]
+        if rate == rate:  # d(w / beta)/dgap: the own force through M F' / beta, beta's change through w
+            largest = max(largest, abs(rate + (w - dash[k, D_M] * dash[k, D_F]) * dash[k, D_SLOPE]))
     return largest
 
 
@@ -496,21 +585,32 @@ def _rates(b, r, scale, singletons):
 
 
 @numba.njit(cache=True)
-def lubricate(b, x, y, r, nl, p, singletons):
-    """Deterministic mode: every listed pair of two clusters with inner_gap <= gap <
-    cutoff, in list order, loses the fraction 1 - 1/beta of its relative normal velocity
-    through an equal and opposite force along its line of centres (each cluster moved by
-    its own mobility).  Rates in r (effective-force form) are updated.  Returns the largest
-    relaxation rate of a lubricated pair, secondary bonds left out: |d(w / beta)/dgap| =
-    |M dF/dgap / beta + w d(1/beta)/dgap|, the derivative of its lubricated closing speed
-    with respect to its gap (w the pair's relative normal velocity before its own dashpot;
-    the first term is nl.lub[t, LUB_RATE], left by the pair-force pass at these positions,
-    which leaves these pairs out of its own largest rate).  The two terms have opposite signs
-    for a pair closing under attraction, whose speed w / beta rises as it closes while
-    beta rises too: taking each term's size, as before session 10, overestimated the rate
-    up to 3x near contact and doubled the deterministic run's steps."""
+def lubricate(b, x, y, r, nl, p, singletons, counters):
+    """Deterministic mode: the rates in r (effective-force form) become those of the
+    clusters with a dashpot on every listed pair of two clusters, not both deposited, with
+    gap < cutoff: an equal and opposite force along the pair's line of centres of
+    coefficient (beta - 1) / m, m the pair's normal mobility (for two bodies exactly the
+    Honig relative mobility, w -> w / beta).  The dashpot system
+    (R + sum_p (beta_p - 1) / m_p g_p g_p^T) U = F is solved by Gauss-Seidel sweeps over the
+    pairs, each from the forces of the list's last solve, until no pair's relative normal
+    velocity changes by more than SWEEP_TOLERANCE of itself in a sweep (at most SWEEP_LIMIT
+    sweeps; counters C_LUB_SWEEPS and C_LUB_UNCONVERGED count them).  Returns the largest
+    step rate of a lubricated pair, secondary bonds left out: |d(w / beta)/dgap| =
+    |m dF/dgap / beta + w d(1/beta)/dgap|, the derivative of its lubricated closing speed with
+    respect to its gap, with w its relative normal velocity without its own dashpot (the
+    first term is nl.lub[t, LUB_RATE], left by the pair-force pass at these positions, which
+    leaves these pairs out of its own largest rate).  A single sweep (until session 11) is
+    not the solution: a far pair swept before a near-contact one took a large share of the
+    contact's force-driven velocity, and could stop or reverse the near pair's approach."""
     ux, uy, om, _, _, _ = _rates(b, r, 1.0, singletons)
-    largest = _lubricated_sweep(b, x, y, r, nl, p, _mobilities(b, r), False, 0.0, ux, uy, om, ux, uy, om)
+    count, largest = _dashpot_system(b, x, y, r, nl, p, _mobilities(b, r), ux, uy, om)
+    sweeps, converged = 0, False
+    while sweeps < SWEEP_LIMIT and not converged:
+        converged = _dashpot_pass(nl.dash, nl.dashc, count, ux, uy, om) <= SWEEP_TOLERANCE
+        sweeps += 1
+    counters[C_LUB_SWEEPS] += sweeps
+    counters[C_LUB_UNCONVERGED] += not converged
+    largest = max(largest, _dashpot_rates(nl.dash, nl.dashc, count, nl.lub, ux, uy, om))
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
         if label[c] == c and mobile[c]:
@@ -534,7 +634,7 @@ def lubricate_kicks(b, p, w, nl, dt, singletons):
     for c in range(n):
         if label[c] == c and mobile[c]:
             ex[c], ey[c], eth[c] = sx[c] - dx[c], sy[c] - dy[c], turn[c] - dth[c]
-    _lubricated_sweep(b, b.x, b.y, r, nl, p, _mobilities(b, r), True, p.kT * dt, dx, dy, dth, ex, ey, eth)
+    _lubricated_sweep(b, b.x, b.y, r, nl, p, _mobilities(b, r), p.kT * dt, dx, dy, dth, ex, ey, eth)
     for c in range(n):
         if label[c] == c and mobile[c]:
             sx[c], sy[c] = dx[c] + ex[c], dy[c] + ey[c]

@@ -19,8 +19,11 @@ import numpy as np
 CAPTURE_NONE, CAPTURE_PRIMARY, CAPTURE_SECONDARY = 0, 1, 2
 #: Columns of Neighbours.lub, a lubricated pair's row left by the deterministic pair-force
 #: pass for the lubrication sweep at the same positions: m dF/dgap / beta (signed, 1/s),
-#: beta, d(1/beta)/dgap (1/m) and the centre distance (m).
-LUB_RATE, LUB_BETA, LUB_DBETA, LUB_DIST = 0, 1, 2, 3
+#: beta, d(1/beta)/dgap (1/m) and the centre distance (m); then the pair's dashpot force
+#: (N, on j along n), which the lubrication sweeps accumulate (claysed.engine.hydro.lubricate).
+LUB_RATE, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE = 0, 1, 2, 3, 4
+#: Columns of Neighbours.dash (claysed.engine.hydro D_* names them).
+DASH_COLUMNS = 16
 
 
 class Neighbours(NamedTuple):
@@ -36,8 +39,10 @@ class Neighbours(NamedTuple):
     capture: np.ndarray  # uint8, per pair: capture code of the step's first force pass
     capture_p: np.ndarray  # uint8, per pair: codes of the corrector pass (ignored)
     gap: np.ndarray  # m, per pair: surface gap at the last force pass (inf beyond the cutoff or skipped)
-    lub: np.ndarray  # (pairs, 4), per pair in the cutoff: the LUB_* columns of the last force pass
+    lub: np.ndarray  # (pairs, 5), per pair in the cutoff: the LUB_* columns of the last force pass
     #                  (deterministic lubrication only; no rows otherwise)
+    dash: np.ndarray  # (pairs, hydro.DASH_COLUMNS): the lubrication dashpot system, row k its k-th pair
+    dashc: np.ndarray  # int64 (pairs, 3): that pair's clusters (of i, of j) and list index (same rule)
     x_ref: np.ndarray  # m, positions at the build
     y_ref: np.ndarray  # m
 
@@ -323,8 +328,9 @@ def neighbour_list(b, p, group, capacity, bounds=None):
     m = idx.size
     lubricated = p.lubrication and not p.brownian  # (the rows of the lubricated pairs)
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
-                      np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 4)), b.x.copy(),
-                      b.y.copy())
+                      np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 5)),
+                      np.empty((m if lubricated else 0, DASH_COLUMNS)), np.empty((m if lubricated else 0, 3), np.int64),
+                      b.x.copy(), b.y.copy())
 
 
 @numba.njit(cache=True)

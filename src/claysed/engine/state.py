@@ -132,9 +132,11 @@ def new_rigid(n: int, hydro: bool = True) -> Rigid:
 C_STEPS, C_REBUILDS, C_PRIMARY, C_DEPOSITIONS, C_SECONDARY, C_STIFF_LIMITED, C_DISP_LIMITED = range(7)
 C_CORRECTOR_REJECTED, C_BARRIER_ESCAPES, C_BARRIER_CAPTURES = 7, 8, 9
 C_TRAP_BONDS, C_TRAP_FALLS, C_TRAP_ESCAPES = 10, 11, 12
+C_LUB_SWEEPS, C_LUB_UNCONVERGED = 13, 14  # deterministic lubrication (hydro.lubricate)
 COUNTER_NAMES = ("steps", "neighbour_rebuilds", "primary_bonds", "depositions", "secondary_bonds",
                  "steps_stiffness_limited", "steps_displacement_limited", "corrector_rejections",
-                 "barrier_escapes", "barrier_captures", "trap_bonds", "trap_falls", "trap_escapes")
+                 "barrier_escapes", "barrier_captures", "trap_bonds", "trap_falls", "trap_escapes",
+                 "lubrication_sweeps", "lubrication_unconverged")
 NUM_COUNTERS = len(COUNTER_NAMES)
 
 # A pair that escapes the inner zone is put at this multiple of the inner gap: far enough
