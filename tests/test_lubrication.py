@@ -332,3 +332,87 @@ def test_many_body_dashpots_solve_the_pairwise_resistance_problem(tmp_path):
     assert normal(dense, 0, 1) < 0.0 and normal(engine, 0, 1) < 0.0
     print(f"{pairs} pairs, {counters[engine_state.C_LUB_SWEEPS]} sweeps; largest error {error.max():.2e} of the largest rate of its kind; the near pair "
           f"closes at {normal(engine, 0, 1):.4e} m/s (free draining {normal(free, 0, 1):.4e})")
+
+
+def test_brownian_lubricated_kicks_have_the_many_body_mobility_covariance(tmp_path):
+    # Brownian mode draws each lubricated pair's Brownian force (variance 2 kT dt c_p along n,
+    # c_p = (beta_p - 1) / m_p), adds it to the free-draining kick and solves the dashpot
+    # system, so the kicks' covariance must be 2 kT dt M_lub with
+    # M_lub = (R + sum_p c_p g_p g_p^T)^-1 for any number of bodies.  Four free spheres (no
+    # pair forces, no gravity) with a near-contact pair and three farther ones; the free
+    # kicks are drawn here, N(0, 2 kT dt / zeta), and the engine's lubricated kicks of
+    # 20,000 steps are compared with M_lub assembled and inverted densely in numpy.  A
+    # covariance element's standard error is sqrt((C_aa C_bb + C_ab^2) / N): every element
+    # must lie within 5 of them (fixed seeds).  The mean is the pairs' divergence drift,
+    # kT dt m_p [d(1/beta)/dr + (1/beta - 1)/r] along n superposed, with d(1/beta)/dr here
+    # by a central difference of honig_beta.
+    from claysed.engine import clusters, heun, hydro, run
+    from claysed.engine import state as engine_state
+    from claysed.engine.initial import make_initial_state
+
+    radii, centres = [86e-9], [np.array([10e-6, 10e-6])]
+    for k, gap, direction, radius in [(0, 3e-9, (0.747, 0.665), 393e-9), (0, 120e-9, (-1.0, 0.2), 250e-9),
+                                      (0, 25e-9, (0.1, -1.0), 150e-9)]:
+        u = np.asarray(direction, float) / np.hypot(*direction)
+        centres.append(centres[k] + (radii[k] + radius + gap) * u)
+        radii.append(radius)
+    n, xy = len(radii), np.array(centres)
+    cfg = load_config({"physics": {"ionic_strength": 1.0, "brownian": True, "lubrication": "honig", "gravity": 0.0,
+                                   "double_layer_model": "none", "van_der_waals_model": "none"},
+                       "particles": {"num_particles": n, "diameter_min": 2 * min(radii), "diameter_max": 2 * max(radii),
+                                     "initial_state_csv": _csv(tmp_path, xy[:, 0], xy[:, 1], 2 * np.array(radii))},
+                       "domain": {"box_width": 40e-6, "box_height": 40e-6}})
+    initial = make_initial_state(cfg)
+    p, b, w, _ = run._setup(cfg, initial, initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy(),
+                            np.arange(n, dtype=np.int64), np.ones(n, np.bool_), np.full(n, np.nan))
+    assert p.inner_gap < 3e-9
+    r, q, dt = w.rig, w.rig_p, p.dt_brownian
+    hydro.begin(w, p)
+    nl = heun.neighbour_list(b, p, b.label, 0)
+    clusters.cluster_geometry(b, b.x, b.y, r, True)
+    r.fx[:], r.fy[:] = 0.0, 0.0
+    heun.pair_forces(b, b.x, b.y, r.mobility, nl, p, r.fx, r.fy, nl.capture, run.force_chunks(n, 1), True)
+    zeta = 6 * np.pi * cfg.physics.viscosity * np.array(radii)
+    np.testing.assert_allclose(r.czeta, zeta, rtol=1e-12)
+
+    samples, counters, draw = 20_000, np.zeros(engine_state.NUM_COUNTERS, np.int64), np.random.default_rng(11)
+    kicks = np.empty((samples, 2 * n))
+    amplitude = np.sqrt(2 * p.kT * dt / zeta)
+    for s in range(samples):
+        free = draw.standard_normal((2, n)) * amplitude
+        q.cfx[:], q.cfy[:], q.ctq[:] = free[0], free[1], 0.0
+        hydro.lubricate_kicks(b, p, w, nl, dt, s, True, counters)
+        kicks[s, :n], kicks[s, n:] = q.cfx, q.cfy
+    assert counters[engine_state.C_LUB_UNCONVERGED] == 0
+
+    resistance, pairs, mean = np.diag(np.concatenate([zeta, zeta])), 0, np.zeros(2 * n)
+    total = resistance.copy()
+    for i in range(n):
+        for j in range(i + 1, n):
+            d = xy[j] - xy[i]
+            dist = np.hypot(*d)
+            gap = dist - radii[i] - radii[j]
+            assert gap < 0.8 * p.cutoff
+            g = np.zeros(2 * n)
+            g[[j, n + j]], g[[i, n + i]] = d / dist, -d / dist
+            m_p = 1 / zeta[i] + 1 / zeta[j]
+            beta = honig_beta(gap, radii[i], radii[j])
+            total += (beta - 1) / m_p * np.outer(g, g)
+            h = 1e-4 * gap
+            slope = (1 / honig_beta(gap + h, radii[i], radii[j]) - 1 / honig_beta(gap - h, radii[i], radii[j])) / (2 * h)
+            mean += g / np.concatenate([zeta, zeta]) * p.kT * dt * (slope + (1 / beta - 1) / dist)
+            pairs += 1
+    assert pairs == 6
+    expected = 2 * p.kT * dt * np.linalg.inv(total)
+    sample = np.cov(kicks, rowvar=False)
+    diagonal = np.diag(expected)
+    error = np.abs(sample - expected) / np.sqrt((np.outer(diagonal, diagonal) + expected**2) / samples)
+    assert error.max() < 5.0, error.max()
+    mean_error = np.abs(kicks.mean(axis=0) - mean) / np.sqrt(diagonal / samples)
+    assert mean_error.max() < 5.0, mean_error.max()
+    # the near pair's relative normal variance is 2 kT dt m / beta_eff, far below free draining
+    e = np.zeros(2 * n)
+    e[[1, n + 1]], e[[0, n]] = (xy[1] - xy[0]) / np.hypot(*(xy[1] - xy[0])), -(xy[1] - xy[0]) / np.hypot(*(xy[1] - xy[0]))
+    print(f"{counters[engine_state.C_LUB_SWEEPS] / samples:.1f} sweeps a step; largest covariance error "
+          f"{error.max():.2f} SE, mean {mean_error.max():.2f} SE; near pair's normal variance "
+          f"{e @ sample @ e:.3e} (M_lub {e @ expected @ e:.3e}, free {2 * p.kT * dt * (1 / zeta[0] + 1 / zeta[1]):.3e}) m^2")

@@ -179,7 +179,7 @@ def _move_rows(lo, hi, b, r, q, singletons, members):
 
 
 @numba.njit(cache=True, parallel=True)
-def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, members):
+def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, members, counters):
     """:func:`brownian_move` in parallel chunks of ``bounds``, with the same bits.  While
     every cluster is one sphere (and without lubrication, which corrects the kicks pair by
     pair in between) each chunk draws its blocks' kicks, moves their particles and
@@ -200,7 +200,7 @@ def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, me
     if fused:
         return
     if p.lubrication:
-        lubricate_kicks(b, p, w, nl, dt, singletons)
+        lubricate_kicks(b, p, w, nl, dt, step, singletons, counters)
     for c in numba.prange(chunks):
         _move_rows(bounds[c], bounds[c + 1], b, r, q, singletons, members)
         if singletons:
@@ -210,7 +210,7 @@ def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, me
 
 
 @numba.njit(cache=True)
-def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds):
+def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds, counters):
     """Move every mobile cluster rigidly by its kick (with lubrication, corrected pair by
     pair: :func:`claysed.engine.hydro.lubricate_kicks`), then reflect the clusters that
     crossed a wall.  A cluster of one sphere (``members``: count per label; unused while
@@ -219,12 +219,12 @@ def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds)
     than one (bit-identical: each cluster's kick and each particle's move is written by
     one chunk, from the same inputs)."""
     if bounds.size > 2:
-        _move_chunked(bounds, b, p, w.rig, w.rig_p, w, nl, dt, step, singletons, amplitude, members)
+        _move_chunked(bounds, b, p, w.rig, w.rig_p, w, nl, dt, step, singletons, amplitude, members, counters)
         return
     r, q = w.rig, w.rig_p
     _cluster_kicks(0, (b.x.size + 1) // 2, b, p, r, q, dt, step, singletons, amplitude, members)
     if p.lubrication:
-        lubricate_kicks(b, p, w, nl, dt, singletons)
+        lubricate_kicks(b, p, w, nl, dt, step, singletons, counters)
     _move_rows(0, b.x.size, b, r, q, singletons, members)
     enforce_walls(b, b.x, b.y, p, w.push, singletons, 2.0)
 
@@ -509,7 +509,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         w.yp[:] = b.y
         if not singletons:
             count_members(b.label, members)
-        brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds)
+        brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds, counters)
         t = t + dt if dt < t_end - t else t_end
         steps += 1
         counters[C_STEPS] += 1

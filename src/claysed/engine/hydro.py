@@ -6,13 +6,15 @@ Two options, both off by default (docs/engine.md, "Hydrodynamics beyond free dra
   clusters along the line of centres of a listed pair (i, j) is divided by the Honig factor
   beta(h) of :func:`claysed.hydrodynamics.honig_beta`, tapered to 1 over the last
   ``1 - TAPER_START`` of the interaction cutoff (:func:`lubrication_beta`); the tangential
-  motion stays free draining.  Each pair is a dashpot along its line of centres that takes
-  away the fraction 1 - 1/beta of the pair's relative normal velocity, pair after pair in
-  list order (one Gauss-Seidel sweep): exact for two bodies, a superposition for more.
-  Deterministic mode: :func:`lubricate` after the rigid-body velocities.  Brownian mode:
-  :func:`lubricate_kicks` scales the drift by 1/beta and the noise by 1/sqrt(beta) and adds
-  the divergence drift kT dM/dr, so that the pair diffuses with D(h) = (D1 + D2)/beta along
-  its line of centres and its equilibrium stays Boltzmann.
+  motion stays free draining.  Each pair is a dashpot along its line of centres of
+  coefficient (beta - 1) / m (m its normal mobility): exact for two bodies, and for more
+  the pairwise-additive resistance R + sum_p (beta_p - 1) / m_p g_p g_p^T, whose system is
+  solved by Gauss-Seidel sweeps over the pairs.  Deterministic mode: :func:`lubricate`
+  after the rigid-body velocities.  Brownian mode: :func:`lubricate_kicks` adds each
+  pair's Brownian force to the free kick and solves the same system, so drift and noise
+  have the lubricated mobility and its covariance, and adds the pairs' divergence drift
+  kT dM/dr, so that a pair diffuses with D(h) = (D1 + D2)/beta along its line of centres
+  and its equilibrium stays Boltzmann.
 * ``physics.cluster_hydrodynamics: kirkwood_riseman`` (``r.hon[0]``).  A rigid cluster's
   3x3 in-plane mobility (translation x, y; rotation z) from the Rotne-Prager-Yamakawa
   interactions of its members (:func:`cluster_mobility`), computed when the cluster's
@@ -34,6 +36,7 @@ import numba
 import numpy as np
 
 from claysed.engine.neighbours import CAPTURE_SECONDARY, DASH_COLUMNS, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE, LUB_RATE, min_image
+from claysed.engine.rng import STREAM_LUBRICATION, normal_pair
 from claysed.engine.state import C_LUB_SWEEPS, C_LUB_UNCONVERGED
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 
@@ -42,6 +45,9 @@ from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 # solve that has not converged after SWEEP_LIMIT sweeps is counted, and its last sweep kept.
 SWEEP_TOLERANCE = 1e-6
 SWEEP_LIMIT = 1000
+# Brownian mode's solve (lubricate_kicks), whose right-hand side is random each step: the
+# kicks' covariance is resolved far below any statistical test (docs/engine.md)
+KICK_TOLERANCE = 1e-4
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
 # the interaction cutoff and the cutoff: beyond the cutoff no pair is listed, and a jump of
@@ -324,15 +330,14 @@ def kirkwood_riseman_noise(mxx, mxy, myy, mrr, kT, dt, n1, n2, n3):
 
 
 # ----------------------------------------------------------------------------------------
-# Honig lubrication of listed pairs: one sweep of pair dashpots in list order
+# Honig lubrication of listed pairs: the pair dashpot system, gathered, then swept
 #
 # Cost (docs/engine.md, "Cost"): the per-pair helpers take plain floats only.  A Numba call
 # that receives a record of arrays (Bodies, Rigid, Params) or arrays pays reference-count
-# updates of every array in it, and in the pair loop that was 0.4 us a pair (the sweep
-# cost 12x the pair forces).  So the sweep's per-pair helpers take floats only, and one pass
-# (:func:`_lubricated_sweep`) finds each lubricated pair and applies its dashpot at once (the
-# pairs' geometry reads positions only, never the rates being swept); in Brownian mode the
-# drift and the noise are swept in that same pass.
+# updates of every array in it, and in the pair loop that was 0.4 us a pair.  So the system
+# is gathered once per solve into flat rows (Neighbours.dash: each pair's normal, lever
+# arms, the clusters' velocity responses, m, beta), and each Gauss-Seidel sweep
+# (:func:`_dashpot_pass`) reads only those rows and the clusters' rates.
 
 # Mobility kinds per cluster root in the table of :func:`_mobilities`
 _DEPOSITED, _FREE, _TENSOR = -1.0, 0.0, 1.0
@@ -391,41 +396,29 @@ def _times(kind, m1, m2, m3, m4, fx, fy, tq):
     return 0.0, 0.0, 0.0
 
 
-@numba.njit(cache=True, inline="always")
-def _normal(kind, m1, m2, m3, m4, rx, ry, nx, ny):
-    """Mobility (m/(N s)) along n of a point at rho = (rx, ry) from a cluster's drag centre,
-    for a force along n there: g^T M g with g = (n, rho x n); 0 when deposited."""
-    arm = rx * ny - ry * nx
-    ux, uy, om = _times(kind, m1, m2, m3, m4, nx, ny, arm)
-    return ux * nx + uy * ny + om * arm
-
-
-@numba.njit(cache=True, inline="always")
-def _dashpot(uxi, uyi, omi, uxj, uyj, omj, nx, ny, rix, riy, rjx, rjy, m, keep, extra):
-    """(w, f) of one pair dashpot: the relative normal velocity w of the pair's centres
-    (clusters at rates (uxi, uyi, omi), (uxj, uyj, omj), lever arms ri, rj from their drag
-    centres) and the force f along n on j (-f on i) that makes it keep w + m extra."""
-    vix, viy = uxi - omi * riy, uyi + omi * rix
-    vjx, vjy = uxj - omj * rjy, uyj + omj * rjx
-    w = nx * (vjx - vix) + ny * (vjy - viy)
-    return w, -(1.0 - keep) * w / m + extra
+# columns of Neighbours.dash, one row per pair of the dashpot system (_dashpot_system,
+# _kick_system): the unit normal, the lever arms' n components (rho x n) of i and j, the
+# velocity responses (vx, vy, omega) of i's and j's cluster to a unit force along n at the
+# member, the pair's normal mobility m, (1 - 1/beta) / m, 1/beta, d(1/beta)/dgap (in
+# Brownian mode: the pair's divergence drift impulse), its own-force rate term (nl.lub
+# LUB_RATE; NaN for a secondary bond, which leaves the step control) and its dashpot force f
+# (on j along n)
+D_NX, D_NY, D_AI, D_AJ, D_RI, D_RJ, D_M, D_GAIN, D_KEEP, D_SLOPE, D_RATE, D_F = 0, 1, 2, 3, 4, 7, 10, 11, 12, 13, 14, 15
 
 
 @numba.njit(cache=True)
-def _lubricated_sweep(b, x, y, r, nl, p, mob, kT_dt, ux, uy, om, ex, ey, eth):
-    """Brownian mode: one sweep of pair dashpots, in list order, over the listed pairs of
-    two clusters, not both deposited, with inner_gap <= gap < cutoff and beta > 1, applied
-    to a step's displacements: pair k's relative normal drift w of (ux, uy, om) becomes
-    w / beta plus the divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) times m,
-    and its relative normal noise of (ex, ey, eth) becomes 1/sqrt(beta) of itself, through
-    equal and opposite displacements along its line of centres, each cluster moved by its
-    own mobility (``mob``: :func:`_mobilities`).  For two bodies that is the exact
-    Euler-Maruyama step of the lubricated pair; for more it is the pair-by-pair
-    superposition of docs/engine.md (deterministic mode solves its dashpot system instead:
-    :func:`lubricate`).  nl.gap must hold the gaps at (x, y), as the pair-force pass at
-    these positions leaves them (inf for a pair it skipped): a pair whose gap there is
-    beyond the cutoff is passed over unread."""
-    start, idx, label, radius, cx, cy, gaps = nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap
+def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
+    """Brownian mode: the dashpot system of :func:`lubricate_kicks` into nl.dash rows
+    0..count-1 and nl.dashc, in list order, as :func:`_dashpot_system` (D_* columns; forces
+    from 0), over the listed pairs of two clusters, not both deposited, with
+    inner_gap <= gap < cutoff and beta > 1, geometry computed at (x, y).  Each pair's
+    Brownian force impulse sqrt(2 kT_dt (beta - 1) / m) N(0, 1) along n (stream
+    rng.STREAM_LUBRICATION of pair i n + j at ``step``) is applied to the displacements
+    (ux, uy, om), and its divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) goes
+    in column D_SLOPE, for :func:`_kick_divergence`.  Returns count."""
+    start, idx, label, radius, cx, cy, gaps, dash, dashc = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap,
+                                                            nl.dash, nl.dashc)
+    count = 0
     for i in range(x.size):
         for t in range(start[i], start[i + 1]):
             if gaps[t] >= p.cutoff:
@@ -434,8 +427,7 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kT_dt, ux, uy, om, ex, ey, eth):
             ci, cj = label[i], label[j]
             if ci == cj or (mob[ci, 0] == _DEPOSITED and mob[cj, 0] == _DEPOSITED):
                 continue
-            dx = min_image(x[j] - x[i], p.box_w, p.periodic)
-            dy = min_image(y[j] - y[i], p.box_h, p.periodic_y)
+            dx, dy = min_image(x[j] - x[i], p.box_w, p.periodic), min_image(y[j] - y[i], p.box_h, p.periodic_y)
             dist = math.sqrt(dx * dx + dy * dy)
             gap = dist - radius[i] - radius[j]
             if gap >= p.cutoff or gap < p.inner_gap:
@@ -444,35 +436,36 @@ def _lubricated_sweep(b, x, y, r, nl, p, mob, kT_dt, ux, uy, om, ex, ey, eth):
             if beta == 1.0:  # (rounded to free draining at the taper's end)
                 continue
             nx, ny = dx / dist, dy / dist
-            ki, i1, i2, i3, i4 = mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4]
-            kj, j1, j2, j3, j4 = mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4]
-            rix, riy, rjx, rjy = x[i] - cx[ci], y[i] - cy[ci], x[j] - cx[cj], y[j] - cy[cj]
-            m = _normal(ki, i1, i2, i3, i4, rix, riy, nx, ny) + _normal(kj, j1, j2, j3, j4, rjx, rjy, nx, ny)
+            ai, aj = (x[i] - cx[ci]) * ny - (y[i] - cy[ci]) * nx, (x[j] - cx[cj]) * ny - (y[j] - cy[cj]) * nx
+            vix, viy, wi = _times(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], nx, ny, ai)
+            vjx, vjy, wj = _times(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], nx, ny, aj)
+            m = vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
             if m == 0.0:
                 continue
-            extra = kT_dt * (slope + (1.0 / beta - 1.0) / dist)
-            _, f = _dashpot(ux[ci], uy[ci], om[ci], ux[cj], uy[cj], om[cj], nx, ny, rix, riy, rjx, rjy, m, 1.0 / beta,
-                            extra)
-            fx, fy = f * nx, f * ny
-            vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
-            ux[cj], uy[cj], om[cj] = ux[cj] + vx, uy[cj] + vy, om[cj] + wz
-            vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
-            ux[ci], uy[ci], om[ci] = ux[ci] + vx, uy[ci] + vy, om[ci] + wz
-            _, f = _dashpot(ex[ci], ey[ci], eth[ci], ex[cj], ey[cj], eth[cj], nx, ny, rix, riy, rjx, rjy, m,
-                            1.0 / math.sqrt(beta), 0.0)
-            fx, fy = f * nx, f * ny
-            vx, vy, wz = _times(kj, j1, j2, j3, j4, fx, fy, rjx * fy - rjy * fx)
-            ex[cj], ey[cj], eth[cj] = ex[cj] + vx, ey[cj] + vy, eth[cj] + wz
-            vx, vy, wz = _times(ki, i1, i2, i3, i4, -fx, -fy, rix * -fy - riy * -fx)
-            ex[ci], ey[ci], eth[ci] = ex[ci] + vx, ey[ci] + vy, eth[ci] + wz
+            k, keep = count, 1.0 / beta
+            dash[k, D_NX], dash[k, D_NY], dash[k, D_AI], dash[k, D_AJ], dash[k, D_M] = nx, ny, ai, aj, m
+            dash[k, D_RI], dash[k, D_RI + 1], dash[k, D_RI + 2] = vix, viy, wi
+            dash[k, D_RJ], dash[k, D_RJ + 1], dash[k, D_RJ + 2] = vjx, vjy, wj
+            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_F] = (1.0 - keep) / m, keep, 0.0
+            dash[k, D_SLOPE] = kT_dt * (slope + (keep - 1.0) / dist)
+            dashc[k, 0], dashc[k, 1], dashc[k, 2] = ci, cj, t
+            f = math.sqrt(2.0 * kT_dt * (beta - 1.0) / m) * normal_pair(p.seed, step, i * x.size + j,
+                                                                         STREAM_LUBRICATION)[0]
+            ux[cj], uy[cj], om[cj] = ux[cj] + vjx * f, uy[cj] + vjy * f, om[cj] + wj * f
+            ux[ci], uy[ci], om[ci] = ux[ci] - vix * f, uy[ci] - viy * f, om[ci] - wi * f
+            count += 1
+    return count
 
-# columns of Neighbours.dash, one row per pair of the deterministic dashpot system
-# (_dashpot_system): the unit normal, the lever arms' n components (rho x n) of i and j,
-# the velocity responses (vx, vy, omega) of i's and j's cluster to a unit force along n at
-# the member, the pair's normal mobility m, 1 - 1/beta, d(1/beta)/dgap, its own-force
-# rate term (nl.lub LUB_RATE; NaN for a secondary bond, which leaves the step control)
-# and its dashpot force f (on j along n)
-D_NX, D_NY, D_AI, D_AJ, D_RI, D_RJ, D_M, D_GAIN, D_KEEP, D_SLOPE, D_RATE, D_F = 0, 1, 2, 3, 4, 7, 10, 11, 12, 13, 14, 15
+
+@numba.njit(cache=True)
+def _kick_divergence(dash, dashc, count, ux, uy, om):
+    """Each pair of the solved :func:`_kick_system` gets its divergence drift: a force
+    impulse D_SLOPE along n on j (minus on i), which changes its relative normal
+    displacement by m D_SLOPE."""
+    for k in range(count):
+        ci, cj, f = dashc[k, 0], dashc[k, 1], dash[k, D_SLOPE]
+        ux[cj], uy[cj], om[cj] = ux[cj] + dash[k, D_RJ] * f, uy[cj] + dash[k, D_RJ + 1] * f, om[cj] + dash[k, D_RJ + 2] * f
+        ux[ci], uy[ci], om[ci] = ux[ci] - dash[k, D_RI] * f, uy[ci] - dash[k, D_RI + 1] * f, om[ci] - dash[k, D_RI + 2] * f
 
 
 @numba.njit(cache=True)
@@ -621,24 +614,37 @@ def lubricate(b, x, y, r, nl, p, singletons, counters):
 
 
 @numba.njit(cache=True)
-def lubricate_kicks(b, p, w, nl, dt, singletons):
-    """Brownian mode: the step's displacements (w.rig_p.cfx, cfy, ctq per cluster: drift
-    from the rates in w.rig plus noise) corrected pair by pair as :func:`lubricate` does:
-    the drift's relative normal part times 1/beta, the noise's times 1/sqrt(beta) (so its
-    variance is 2 (D_i + D_j) dt / beta), plus the divergence drift
-    kT dt (m_i + m_j) [d(1/beta)/dr + (1/beta - 1)/r] along the line of centres (the
-    divergence of the pair's relative mobility in a plane)."""
+def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
+    """Brownian mode: the step's displacements (w.rig_p.cfx, cfy, ctq per cluster: the
+    free-draining drift from the rates in w.rig plus its noise) become those of the
+    clusters with the dashpots of :func:`lubricate` on every listed pair with
+    inner_gap <= gap < cutoff.  To the free kick X0 each pair adds its Brownian force
+    impulse, of variance 2 kT dt c_p (c_p = (beta_p - 1) / m_p, along n), and the dashpot
+    system (R + sum_p c_p g_p g_p^T) X = R X0 is solved by the Gauss-Seidel sweeps of
+    :func:`lubricate` (from zero forces).  The drift is then M_lub F dt and the noise has
+    covariance 2 kT dt M_lub, M_lub = (R + sum_p c_p g_p g_p^T)^-1, with no square root of
+    it to take (Ball & Melrose 1997).  Each pair then adds the divergence drift
+    kT dt m [d(1/beta)/dr + (1/beta - 1)/r] along n (exact for two bodies, superposed for
+    more).  For two bodies this is the Euler-Maruyama step of the Honig relative mobility:
+    relative normal drift / beta, noise variance 2 (D_i + D_j) dt / beta."""
     r, q = w.rig, w.rig_p
-    dx, dy, dth, ex, ey, eth = _rates(b, r, dt, singletons)
     n, label, mobile, sx, sy, turn = b.x.size, b.label, b.mobile, q.cfx, q.cfy, q.ctq
+    ux, uy, om = r.hrate[0], r.hrate[1], r.hrate[2]
+    for c in range(n):
+        if label[c] == c:
+            ux[c], uy[c], om[c] = (sx[c], sy[c], 0.0 if singletons else turn[c]) if mobile[c] else (0.0, 0.0, 0.0)
+    count = _kick_system(b, b.x, b.y, r, nl, p, _mobilities(b, r), ux, uy, om, p.kT * dt, step)
+    sweeps, converged = 0, False
+    while sweeps < SWEEP_LIMIT and not converged:
+        converged = _dashpot_pass(nl.dash, nl.dashc, count, ux, uy, om) <= KICK_TOLERANCE
+        sweeps += 1
+    counters[C_LUB_SWEEPS] += sweeps
+    counters[C_LUB_UNCONVERGED] += not converged
+    _kick_divergence(nl.dash, nl.dashc, count, ux, uy, om)
     for c in range(n):
         if label[c] == c and mobile[c]:
-            ex[c], ey[c], eth[c] = sx[c] - dx[c], sy[c] - dy[c], turn[c] - dth[c]
-    _lubricated_sweep(b, b.x, b.y, r, nl, p, _mobilities(b, r), p.kT * dt, dx, dy, dth, ex, ey, eth)
-    for c in range(n):
-        if label[c] == c and mobile[c]:
-            sx[c], sy[c] = dx[c] + ex[c], dy[c] + ey[c]
-            turn[c] = 0.0 if singletons else dth[c] + eth[c]
+            sx[c], sy[c] = ux[c], uy[c]
+            turn[c] = 0.0 if singletons else om[c]
 
 
 @numba.njit(cache=True)

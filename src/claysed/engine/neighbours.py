@@ -42,7 +42,8 @@ class Neighbours(NamedTuple):
     lub: np.ndarray  # (pairs, 5), per pair in the cutoff: the LUB_* columns of the last force pass
     #                  (deterministic lubrication only; no rows otherwise)
     dash: np.ndarray  # (pairs, hydro.DASH_COLUMNS): the lubrication dashpot system, row k its k-th pair
-    dashc: np.ndarray  # int64 (pairs, 3): that pair's clusters (of i, of j) and list index (same rule)
+    #                   (lubrication only, either mode; no rows otherwise)
+    dashc: np.ndarray  # int64 (pairs, 3): that pair's clusters (of i, of j) and list index
     x_ref: np.ndarray  # m, positions at the build
     y_ref: np.ndarray  # m
 
@@ -326,10 +327,11 @@ def neighbour_list(b, p, group, capacity, bounds=None):
                                   p.periodic_y, capacity, bounds)
     tstart, tpair = transpose_neighbours(start, idx)
     m = idx.size
-    lubricated = p.lubrication and not p.brownian  # (the rows of the lubricated pairs)
+    lubricated = p.lubrication and not p.brownian  # (the pair pass's rows of the lubricated pairs)
+    solved = p.lubrication  # (the dashpot system's rows, in either mode)
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
                       np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 5)),
-                      np.empty((m if lubricated else 0, DASH_COLUMNS)), np.empty((m if lubricated else 0, 3), np.int64),
+                      np.empty((m if solved else 0, DASH_COLUMNS)), np.empty((m if solved else 0, 3), np.int64),
                       b.x.copy(), b.y.copy())
 
 

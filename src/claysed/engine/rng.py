@@ -31,6 +31,7 @@ _S11 = np.uint64(11)
 STREAM_MOTION = 0  # translational noise: one block serves clusters 2k and 2k + 1
 STREAM_DECISION = 1  # the uniforms of a pair's barrier decision
 STREAM_ROTATION = 2  # rotational noise of a multi-particle cluster
+STREAM_LUBRICATION = 3  # the Brownian force of a lubricated pair's dashpot (hydro.lubricate_kicks)
 
 
 @intrinsic
