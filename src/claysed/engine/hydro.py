@@ -35,7 +35,7 @@ import math
 import numba
 import numpy as np
 
-from claysed.engine.neighbours import CAPTURE_SECONDARY, DASH_COLUMNS, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE, LUB_RATE, min_image
+from claysed.engine.neighbours import CAPTURE_SECONDARY, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE, LUB_RATE, min_image
 from claysed.engine.rng import STREAM_LUBRICATION, normal_pair
 from claysed.engine.state import C_LUB_SWEEPS, C_LUB_UNCONVERGED
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
@@ -396,6 +396,19 @@ def _times(kind, m1, m2, m3, m4, fx, fy, tq):
     return 0.0, 0.0, 0.0
 
 
+@numba.njit(cache=True, inline="always")
+def _responses(xi, yi, ci_x, ci_y, xj, yj, cj_x, cj_y, nx, ny, ki, i1, i2, i3, i4, kj, j1, j2, j3, j4):
+    """A pair's normal Jacobian and responses, from floats only: the lever arms' n
+    components ai, aj (rho x n) of member i at (xi, yi) and j about their clusters' drag
+    centres, the velocity responses (vx, vy, omega) of i's and j's cluster (mobility rows
+    (k, m1..m4) of :func:`_mobilities`) to a unit force along n at the member, and the
+    pair's normal mobility m.  Returns (ai, aj, vix, viy, wi, vjx, vjy, wj, m)."""
+    ai, aj = (xi - ci_x) * ny - (yi - ci_y) * nx, (xj - cj_x) * ny - (yj - cj_y) * nx
+    vix, viy, wi = _times(ki, i1, i2, i3, i4, nx, ny, ai)
+    vjx, vjy, wj = _times(kj, j1, j2, j3, j4, nx, ny, aj)
+    return ai, aj, vix, viy, wi, vjx, vjy, wj, vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
+
+
 # columns of Neighbours.dash, one row per pair of the dashpot system (_dashpot_system,
 # _kick_system): the unit normal, the lever arms' n components (rho x n) of i and j, the
 # velocity responses (vx, vy, omega) of i's and j's cluster to a unit force along n at the
@@ -436,10 +449,9 @@ def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
             if beta == 1.0:  # (rounded to free draining at the taper's end)
                 continue
             nx, ny = dx / dist, dy / dist
-            ai, aj = (x[i] - cx[ci]) * ny - (y[i] - cy[ci]) * nx, (x[j] - cx[cj]) * ny - (y[j] - cy[cj]) * nx
-            vix, viy, wi = _times(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], nx, ny, ai)
-            vjx, vjy, wj = _times(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], nx, ny, aj)
-            m = vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
+            ai, aj, vix, viy, wi, vjx, vjy, wj, m = _responses(
+                x[i], y[i], cx[ci], cy[ci], x[j], y[j], cx[cj], cy[cj], nx, ny,
+                mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
             if m == 0.0:
                 continue
             k, keep = count, 1.0 / beta
@@ -494,10 +506,9 @@ def _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om):
                 continue
             dist = lub[t, LUB_DIST]
             nx, ny = min_image(x[j] - x[i], p.box_w, p.periodic) / dist, min_image(y[j] - y[i], p.box_h, p.periodic_y) / dist
-            ai, aj = (x[i] - cx[ci]) * ny - (y[i] - cy[ci]) * nx, (x[j] - cx[cj]) * ny - (y[j] - cy[cj]) * nx
-            vix, viy, wi = _times(mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], nx, ny, ai)
-            vjx, vjy, wj = _times(mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4], nx, ny, aj)
-            m = vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
+            ai, aj, vix, viy, wi, vjx, vjy, wj, m = _responses(
+                x[i], y[i], cx[ci], cy[ci], x[j], y[j], cx[cj], cy[cj], nx, ny,
+                mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
             if m == 0.0:
                 continue
             k, f, keep = count, lub[t, LUB_FORCE], 1.0 / lub[t, LUB_BETA]
@@ -556,25 +567,22 @@ def _dashpot_rates(dash, dashc, count, lub, ux, uy, om):
 
 
 @numba.njit(cache=True)
-def _rates(b, r, scale, singletons):
-    """Per cluster root: (vx, vy, omega) times ``scale`` from the effective-force rates (zero
-    when deposited), in rows 0-2 of r.hrate (returned); rows 3-5 (the noise) are zeroed at
-    the roots.  Entries of particles that are not roots are left as they are: the sweep
-    reads roots only."""
+def _rates(b, r, singletons):
+    """Per cluster root: (vx, vy, omega) from the effective-force rates (zero when
+    deposited), in the rows of r.hrate (returned).  Entries of particles that are not roots
+    are left as they are: the sweeps read roots only."""
     n, label, mobile, cfx, cfy, ctq, czeta, cxi = b.x.size, b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
-    rate = r.hrate
-    ux, uy, om, ex, ey, eth = rate[0], rate[1], rate[2], rate[3], rate[4], rate[5]
+    ux, uy, om = r.hrate[0], r.hrate[1], r.hrate[2]
     for c in range(n):
         if label[c] != c:
             continue
-        ex[c], ey[c], eth[c] = 0.0, 0.0, 0.0
         if mobile[c]:
-            ux[c] = cfx[c] / czeta[c] * scale
-            uy[c] = cfy[c] / czeta[c] * scale
-            om[c] = 0.0 if singletons else ctq[c] / cxi[c] * scale
+            ux[c] = cfx[c] / czeta[c]
+            uy[c] = cfy[c] / czeta[c]
+            om[c] = 0.0 if singletons else ctq[c] / cxi[c]
         else:
             ux[c], uy[c], om[c] = 0.0, 0.0, 0.0
-    return ux, uy, om, ex, ey, eth
+    return ux, uy, om
 
 
 @numba.njit(cache=True)
@@ -595,7 +603,7 @@ def lubricate(b, x, y, r, nl, p, singletons, counters):
     leaves these pairs out of its own largest rate).  A single sweep (until session 11) is
     not the solution: a far pair swept before a near-contact one took a large share of the
     contact's force-driven velocity, and could stop or reverse the near pair's approach."""
-    ux, uy, om, _, _, _ = _rates(b, r, 1.0, singletons)
+    ux, uy, om = _rates(b, r, singletons)
     count, largest = _dashpot_system(b, x, y, r, nl, p, _mobilities(b, r), ux, uy, om)
     sweeps, converged = 0, False
     while sweeps < SWEEP_LIMIT and not converged:

@@ -111,7 +111,7 @@ class Rigid(NamedTuple):
     hfirst: np.ndarray  # int64[n + 1]
     # lubrication's scratch (hydro.lubricate, hydro.lubricate_kicks), per cluster at its label:
     hmob: np.ndarray  # float64[n, 5], each cluster's mobility row (hydro._mobilities)
-    hrate: np.ndarray  # float64[6, n], rates or drift (3 rows) and noise (3 rows) being swept
+    hrate: np.ndarray  # float64[6, n]: rows 0-2 the rates (or a Brownian step's kicks) being swept (rows 3-5 unused since session 11)
 
 
 _PLAIN = Rigid._fields.index("hon")  # the float64[n] fields at the head of Rigid
