@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/hydro_benchmark.py [--ionic-strength 1.0] [--duration 7]
     .venv/bin/python benchmarks/hydro_benchmark.py --interleave        # the two runs side by side in time
+    .venv/bin/python benchmarks/hydro_benchmark.py --interleave --mode brownian   # one integrator only
 
 Runs the paper run (700 particles, 7 s, the default config) deterministic and Brownian,
 each with free draining and with ``physics.lubrication: honig`` plus
@@ -80,13 +81,16 @@ def main() -> None:
     parser.add_argument("--ionic-strength", type=float, default=1.0)  # Brownian mode refuses 0.1 M (a trap inside the inner zone)
     parser.add_argument("--duration", type=float, default=7.0)
     parser.add_argument("--interleave", action="store_true", help="advance both runs frame by frame in turns")
+    parser.add_argument("--mode", choices=("both", "deterministic", "brownian"), default="both",
+                        help="which integrator's runs to make (default both)")
     args = parser.parse_args()
-    for brownian in (False, True):
+    modes = {"both": (False, True), "deterministic": (False,), "brownian": (True,)}[args.mode]
+    for brownian in modes:
         for options in OPTIONS.values():
             simulate(_config(args.ionic_strength, 0.05, brownian, options, particles=60), progress=False)
     print(f"paper run: 700 particles, {args.duration:g} s, {args.ionic_strength:g} M, 50 mV (process CPU time), "
           f"load average {os.getloadavg()[0]:.1f}")
-    for brownian in (False, True):
+    for brownian in modes:
         if args.interleave:
             interleaved(args, brownian)
             continue

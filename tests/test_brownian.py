@@ -99,6 +99,9 @@ def test_ziggurat_normals_follow_the_normal_law():
         quad = rng.normals4(11, k, 3, rng.STREAM_MOTION)
         assert rng.normal_pair(11, k, 6, rng.STREAM_MOTION) == quad[:2]
         assert rng.normal_pair(11, k, 7, rng.STREAM_MOTION) == quad[2:]
+        # the paired draw of the lubricated pairs' forces: the first normal of each index
+        assert rng.normal_of_two(11, k, 6, 7, rng.STREAM_MOTION) == (quad[0], quad[2])
+        assert rng.normal_of_two(11, k, 7, 6, rng.STREAM_MOTION) == (quad[2], quad[0])
     # normals4_pair (two blocks' rounds interleaved) is normals4 of both indices, bit for
     # bit, over 10^5 blocks, including the words that miss their layer's rectangle (the
     # wedge and tail path: about 1 % of them)

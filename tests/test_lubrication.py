@@ -347,6 +347,7 @@ def test_brownian_lubricated_kicks_have_the_many_body_mobility_covariance(tmp_pa
     # kT dt m_p [d(1/beta)/dr + (1/beta - 1)/r] along n superposed, with d(1/beta)/dr here
     # by a central difference of honig_beta.
     from claysed.engine import clusters, heun, hydro, run
+    from claysed.engine import rng as engine_rng
     from claysed.engine import state as engine_state
     from claysed.engine.initial import make_initial_state
 
@@ -376,17 +377,20 @@ def test_brownian_lubricated_kicks_have_the_many_body_mobility_covariance(tmp_pa
     np.testing.assert_allclose(r.czeta, zeta, rtol=1e-12)
 
     samples, counters, draw = 20_000, np.zeros(engine_state.NUM_COUNTERS, np.int64), np.random.default_rng(11)
-    kicks = np.empty((samples, 2 * n))
+    kicks, checked = np.empty((samples, 2 * n)), 200
+    frees = np.empty((checked, 2 * n))
     amplitude = np.sqrt(2 * p.kT * dt / zeta)
     for s in range(samples):
         free = draw.standard_normal((2, n)) * amplitude
+        if s < checked:
+            frees[s] = free.ravel()
         q.cfx[:], q.cfy[:], q.ctq[:] = free[0], free[1], 0.0
         hydro.lubricate_kicks(b, p, w, nl, dt, s, True, counters)
         kicks[s, :n], kicks[s, n:] = q.cfx, q.cfy
     assert counters[engine_state.C_LUB_UNCONVERGED] == 0
 
     resistance, pairs, mean = np.diag(np.concatenate([zeta, zeta])), 0, np.zeros(2 * n)
-    total = resistance.copy()
+    total, forcing, normals, rms = resistance.copy(), np.zeros((checked, 2 * n)), [], []
     for i in range(n):
         for j in range(i + 1, n):
             d = xy[j] - xy[i]
@@ -401,9 +405,25 @@ def test_brownian_lubricated_kicks_have_the_many_body_mobility_covariance(tmp_pa
             h = 1e-4 * gap
             slope = (1 / honig_beta(gap + h, radii[i], radii[j]) - 1 / honig_beta(gap - h, radii[i], radii[j])) / (2 * h)
             mean += g / np.concatenate([zeta, zeta]) * p.kT * dt * (slope + (1 / beta - 1) / dist)
+            # the pair's Brownian force impulse of each checked step, the engine's draw
+            impulse = np.sqrt(2 * p.kT * dt * (beta - 1) / m_p)
+            forcing += np.outer([impulse * engine_rng.normal_pair(p.seed, s, i * n + j, engine_rng.STREAM_LUBRICATION)[0]
+                                 for s in range(checked)], g)
+            normals.append(g)
+            rms.append(np.sqrt(2 * p.kT * dt * m_p / beta))
             pairs += 1
     assert pairs == 6
     expected = 2 * p.kT * dt * np.linalg.inv(total)
+    # each kick against the dense solve of its own system, M_lub (R X0 + sum_p g_p f_p) plus
+    # the divergence drift: every pair's relative normal displacement to a small fraction of
+    # its thermal rms sqrt(2 kT dt m_p / beta_p).  The sweeps stop when a sweep changes no
+    # pair by more than hydro.KICK_TOLERANCE (1e-3) of that, and the error left is about one
+    # to two such changes (1.1e-3 here, session 12); the bound is 5 of them, where a solve
+    # stopped after one sweep is off by order one.  Deterministic: fixed seeds, no tolerance
+    # for chance.
+    exact = np.linalg.solve(total, (frees @ resistance + forcing).T).T + mean
+    solve_error = np.abs((kicks[:checked] - exact) @ np.array(normals).T) / np.array(rms)
+    assert solve_error.max() < 5 * hydro.KICK_TOLERANCE, solve_error.max()
     sample = np.cov(kicks, rowvar=False)
     diagonal = np.diag(expected)
     error = np.abs(sample - expected) / np.sqrt((np.outer(diagonal, diagonal) + expected**2) / samples)
@@ -413,6 +433,7 @@ def test_brownian_lubricated_kicks_have_the_many_body_mobility_covariance(tmp_pa
     # the near pair's relative normal variance is 2 kT dt m / beta_eff, far below free draining
     e = np.zeros(2 * n)
     e[[1, n + 1]], e[[0, n]] = (xy[1] - xy[0]) / np.hypot(*(xy[1] - xy[0])), -(xy[1] - xy[0]) / np.hypot(*(xy[1] - xy[0]))
-    print(f"{counters[engine_state.C_LUB_SWEEPS] / samples:.1f} sweeps a step; largest covariance error "
+    print(f"{counters[engine_state.C_LUB_SWEEPS] / samples:.1f} sweeps a step; solve error {solve_error.max():.1e} "
+          f"of a pair's thermal rms; largest covariance error "
           f"{error.max():.2f} SE, mean {mean_error.max():.2f} SE; near pair's normal variance "
           f"{e @ sample @ e:.3e} (M_lub {e @ expected @ e:.3e}, free {2 * p.kT * dt * (1 / zeta[0] + 1 / zeta[1]):.3e}) m^2")

@@ -36,7 +36,7 @@ import numba
 import numpy as np
 
 from claysed.engine.neighbours import CAPTURE_SECONDARY, LUB_BETA, LUB_DBETA, LUB_DIST, LUB_FORCE, LUB_RATE, min_image
-from claysed.engine.rng import STREAM_LUBRICATION, normal_pair
+from claysed.engine.rng import STREAM_LUBRICATION, normal_of_two
 from claysed.engine.state import C_LUB_SWEEPS, C_LUB_UNCONVERGED
 from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 
@@ -45,9 +45,14 @@ from claysed.hydrodynamics import GAP_FLOOR, honig_beta
 # solve that has not converged after SWEEP_LIMIT sweeps is counted, and its last sweep kept.
 SWEEP_TOLERANCE = 1e-6
 SWEEP_LIMIT = 1000
-# Brownian mode's solve (lubricate_kicks), whose right-hand side is random each step: the
-# kicks' covariance is resolved far below any statistical test (docs/engine.md)
-KICK_TOLERANCE = 1e-4
+# Brownian mode's solve (lubricate_kicks), whose right-hand side is random each step: it
+# ends when no pair's relative normal displacement changes in a sweep by more than this
+# fraction of the larger of itself and its thermal rms sqrt(2 kT dt m / beta) (D_FLOOR: a
+# displacement near zero, which the noise makes common, has no relative accuracy to reach).
+# The solved displacements are then within ~1e-3 of that rms of the exact solve (1e-4 to
+# 1e-3 measured: docs/engine.md), far below any statistical test and the step's own error.
+KICK_TOLERANCE = 1e-3
+KICK_FLOORED = True
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
 # the interaction cutoff and the cutoff: beyond the cutoff no pair is listed, and a jump of
@@ -368,8 +373,8 @@ def beta_and_slope(gap, r1, r2, cutoff):
 @numba.njit(cache=True)
 def _mobilities(b, r):
     """Per cluster root c, a row (kind, a, b, c, d) of r.hmob (returned): _DEPOSITED (zeros);
-    _FREE with (czeta, 0, czeta, cxi); _TENSOR with its Kirkwood-Riseman tensor (Mxx, Mxy,
-    Myy, Mrr) in the lab frame.  Rows of particles that are not roots are left as they are:
+    _FREE with the free-draining mobility (1/czeta, 0, 1/czeta, 1/cxi); _TENSOR with its
+    Kirkwood-Riseman tensor (Mxx, Mxy, Myy, Mrr) in the lab frame.  Rows of particles that are not roots are left as they are:
     the sweep reads roots only."""
     n, label, mobile, hon, hsig, hlab, czeta, cxi = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab, r.czeta, r.cxi
     mob = r.hmob
@@ -381,19 +386,16 @@ def _mobilities(b, r):
         elif hon and hsig[c, 0] >= 2:
             mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _TENSOR, hlab[c, 0], hlab[c, 1], hlab[c, 2], hlab[c, 3]
         else:
-            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _FREE, czeta[c], 0.0, czeta[c], cxi[c]
+            mob[c, 0], mob[c, 1], mob[c, 2], mob[c, 3], mob[c, 4] = _FREE, 1.0 / czeta[c], 0.0, 1.0 / czeta[c], 1.0 / cxi[c]
     return mob
 
 
 @numba.njit(cache=True, inline="always")
 def _times(kind, m1, m2, m3, m4, fx, fy, tq):
     """A cluster's rates (vx, vy, omega) under force (fx, fy) and torque tq about its drag
-    centre, from its row (kind, m1..m4) of :func:`_mobilities` (zero when deposited)."""
-    if kind == _TENSOR:
-        return m1 * fx + m2 * fy, m2 * fx + m3 * fy, m4 * tq
-    if kind == _FREE:
-        return fx / m1, fy / m1, tq / m4
-    return 0.0, 0.0, 0.0
+    centre, from its row (kind, m1..m4) of :func:`_mobilities`: a symmetric tensor times
+    (fx, fy) and m4 tq for every kind (a deposited row is zeros; a free one has m2 = 0)."""
+    return m1 * fx + m2 * fy, m2 * fx + m3 * fy, m4 * tq
 
 
 @numba.njit(cache=True, inline="always")
@@ -417,6 +419,10 @@ def _responses(xi, yi, ci_x, ci_y, xj, yj, cj_x, cj_y, nx, ny, ki, i1, i2, i3, i
 # LUB_RATE; NaN for a secondary bond, which leaves the step control) and its dashpot force f
 # (on j along n)
 D_NX, D_NY, D_AI, D_AJ, D_RI, D_RJ, D_M, D_GAIN, D_KEEP, D_SLOPE, D_RATE, D_F = 0, 1, 2, 3, 4, 7, 10, 11, 12, 13, 14, 15
+D_FLOOR = D_RATE  # Brownian mode (no step control): the pair's thermal rms relative normal displacement
+# column of Neighbours.dashc after a pair's clusters (of i, of j) and its list index: in
+# Brownian mode, the key i n + j of its Brownian force's draw (_kick_system)
+DC_KEY = 3
 
 
 @numba.njit(cache=True)
@@ -426,9 +432,11 @@ def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
     from 0), over the listed pairs of two clusters, not both deposited, with
     inner_gap <= gap < cutoff and beta > 1, geometry computed at (x, y).  Each pair's
     Brownian force impulse sqrt(2 kT_dt (beta - 1) / m) N(0, 1) along n (stream
-    rng.STREAM_LUBRICATION of pair i n + j at ``step``) is applied to the displacements
-    (ux, uy, om), and its divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) goes
-    in column D_SLOPE, for :func:`_kick_divergence`.  Returns count."""
+    rng.STREAM_LUBRICATION of pair i n + j at ``step``, dashc DC_KEY; drawn two pairs at a
+    time) is applied to the displacements (ux, uy, om), its thermal rms relative normal
+    displacement sqrt(2 kT_dt m / beta) goes in column D_FLOOR, for the sweeps' stopping
+    rule, and its divergence drift kT_dt (d(1/beta)/dgap + (1/beta - 1)/dist) in column
+    D_SLOPE, for :func:`_kick_divergence`.  Returns count."""
     start, idx, label, radius, cx, cy, gaps, dash, dashc = (nl.start, nl.idx, b.label, b.radius, r.cx, r.cy, nl.gap,
                                                             nl.dash, nl.dashc)
     count = 0
@@ -458,14 +466,19 @@ def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
             dash[k, D_NX], dash[k, D_NY], dash[k, D_AI], dash[k, D_AJ], dash[k, D_M] = nx, ny, ai, aj, m
             dash[k, D_RI], dash[k, D_RI + 1], dash[k, D_RI + 2] = vix, viy, wi
             dash[k, D_RJ], dash[k, D_RJ + 1], dash[k, D_RJ + 2] = vjx, vjy, wj
-            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_F] = (1.0 - keep) / m, keep, 0.0
+            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_FLOOR] = (1.0 - keep) / m, keep, math.sqrt(2.0 * kT_dt * m * keep)
             dash[k, D_SLOPE] = kT_dt * (slope + (keep - 1.0) / dist)
-            dashc[k, 0], dashc[k, 1], dashc[k, 2] = ci, cj, t
-            f = math.sqrt(2.0 * kT_dt * (beta - 1.0) / m) * normal_pair(p.seed, step, i * x.size + j,
-                                                                         STREAM_LUBRICATION)[0]
-            ux[cj], uy[cj], om[cj] = ux[cj] + vjx * f, uy[cj] + vjy * f, om[cj] + wj * f
-            ux[ci], uy[ci], om[ci] = ux[ci] - vix * f, uy[ci] - viy * f, om[ci] - wi * f
+            dash[k, D_F] = math.sqrt(2.0 * kT_dt * (beta - 1.0) / m)  # (the force's amplitude, until drawn)
+            dashc[k, 0], dashc[k, 1], dashc[k, 2], dashc[k, DC_KEY] = ci, cj, t, i * x.size + j
             count += 1
+    for k in range(0, count, 2):  # the forces, two pairs' Philox blocks at a time (the last maybe twice)
+        last = min(k + 1, count - 1)
+        g0, g1 = normal_of_two(p.seed, step, dashc[k, DC_KEY], dashc[last, DC_KEY], STREAM_LUBRICATION)
+        for kk in range(k, last + 1):
+            ci, cj, f = dashc[kk, 0], dashc[kk, 1], dash[kk, D_F] * (g0 if kk == k else g1)
+            dash[kk, D_F] = 0.0
+            ux[cj], uy[cj], om[cj] = ux[cj] + dash[kk, D_RJ] * f, uy[cj] + dash[kk, D_RJ + 1] * f, om[cj] + dash[kk, D_RJ + 2] * f
+            ux[ci], uy[ci], om[ci] = ux[ci] - dash[kk, D_RI] * f, uy[ci] - dash[kk, D_RI + 1] * f, om[ci] - dash[kk, D_RI + 2] * f
     return count
 
 
@@ -525,15 +538,16 @@ def _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om):
 
 
 @numba.njit(cache=True)
-def _dashpot_pass(dash, dashc, count, ux, uy, om):
-    """One Gauss-Seidel sweep of the dashpot system (rows 0..count-1 of :func:`_dashpot_system`)
-    over the rates (ux, uy, om): each pair's force becomes the one that leaves it w_own / beta,
-    w_own its relative normal velocity without its own dashpot, given the other pairs' current
-    forces.  The rows are taken from the two halves in turn (k = 0, h, 1, h + 1, ...): pairs
-    of one row of the list share a cluster, and each waits for the last one's update, while
-    two halves give two independent chains.  Returns the largest change of a pair's
-    relative normal velocity, |m df|, over its new value |w_own| / beta."""
-    change, half = 0.0, (count + 1) >> 1
+def _dashpot_pass(dash, dashc, count, ux, uy, om, tolerance, floored):
+    """One Gauss-Seidel sweep of rows 0..count-1 (of :func:`_dashpot_system` or
+    :func:`_kick_system`) over the rates (ux, uy, om): each pair's force becomes the one
+    that leaves it w_own / beta, w_own its relative normal velocity without its own
+    dashpot, given the other pairs' current forces.  The rows are taken from the two halves
+    in turn (k = 0, h, 1, h + 1, ...): pairs of one row of the list share a cluster, and
+    each waits for the last one's update, while two halves give two independent chains.
+    Returns whether some pair's relative normal velocity changed by more than ``tolerance``
+    of its new value |w_own| / beta (``floored``: of at least the pair's D_FLOOR), |m df|."""
+    moving, half = False, (count + 1) >> 1
     for kk in range(count):
         k = (kk >> 1) + (kk & 1) * half
         ci, cj = dashc[k, 0], dashc[k, 1]
@@ -545,9 +559,23 @@ def _dashpot_pass(dash, dashc, count, ux, uy, om):
         ux[cj], uy[cj], om[cj] = ux[cj] + dash[k, D_RJ] * df, uy[cj] + dash[k, D_RJ + 1] * df, om[cj] + dash[k, D_RJ + 2] * df
         ux[ci], uy[ci], om[ci] = ux[ci] - dash[k, D_RI] * df, uy[ci] - dash[k, D_RI + 1] * df, om[ci] - dash[k, D_RI + 2] * df
         speed = abs(own) * dash[k, D_KEEP]  # the pair's new |w|
-        if abs(m * df) > change * speed:
-            change = abs(m * df) / speed if speed > 0.0 else np.inf
-    return change
+        if floored:
+            speed = max(speed, dash[k, D_FLOOR])
+        moving = moving or abs(m * df) > tolerance * speed
+    return moving
+
+
+@numba.njit(cache=True)
+def _solve(nl, count, r, mob, ux, uy, om, tolerance, floored, counters):
+    """Gauss-Seidel sweeps of the dashpot system's rows 0..count-1 over the rates
+    (ux, uy, om) until no pair changes by more than ``tolerance`` in a sweep, or
+    SWEEP_LIMIT sweeps; counters C_LUB_SWEEPS and C_LUB_UNCONVERGED count them."""
+    sweeps, moving = 0, count > 0
+    while moving and sweeps < SWEEP_LIMIT:
+        moving = _dashpot_pass(nl.dash, nl.dashc, count, ux, uy, om, tolerance, floored)
+        sweeps += 1
+    counters[C_LUB_SWEEPS] += sweeps
+    counters[C_LUB_UNCONVERGED] += moving
 
 
 @numba.njit(cache=True)
@@ -604,13 +632,9 @@ def lubricate(b, x, y, r, nl, p, singletons, counters):
     not the solution: a far pair swept before a near-contact one took a large share of the
     contact's force-driven velocity, and could stop or reverse the near pair's approach."""
     ux, uy, om = _rates(b, r, singletons)
-    count, largest = _dashpot_system(b, x, y, r, nl, p, _mobilities(b, r), ux, uy, om)
-    sweeps, converged = 0, False
-    while sweeps < SWEEP_LIMIT and not converged:
-        converged = _dashpot_pass(nl.dash, nl.dashc, count, ux, uy, om) <= SWEEP_TOLERANCE
-        sweeps += 1
-    counters[C_LUB_SWEEPS] += sweeps
-    counters[C_LUB_UNCONVERGED] += not converged
+    mob = _mobilities(b, r)
+    count, largest = _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om)
+    _solve(nl, count, r, mob, ux, uy, om, SWEEP_TOLERANCE, False, counters)
     largest = max(largest, _dashpot_rates(nl.dash, nl.dashc, count, nl.lub, ux, uy, om))
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
@@ -629,7 +653,8 @@ def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
     inner_gap <= gap < cutoff.  To the free kick X0 each pair adds its Brownian force
     impulse, of variance 2 kT dt c_p (c_p = (beta_p - 1) / m_p, along n), and the dashpot
     system (R + sum_p c_p g_p g_p^T) X = R X0 is solved by the Gauss-Seidel sweeps of
-    :func:`lubricate` (from zero forces).  The drift is then M_lub F dt and the noise has
+    :func:`lubricate` (from zero forces) until no pair's relative normal displacement changes
+    by more than KICK_TOLERANCE of the larger of itself and its thermal rms.  The drift is then M_lub F dt and the noise has
     covariance 2 kT dt M_lub, M_lub = (R + sum_p c_p g_p g_p^T)^-1, with no square root of
     it to take (Ball & Melrose 1997).  Each pair then adds the divergence drift
     kT dt m [d(1/beta)/dr + (1/beta - 1)/r] along n (exact for two bodies, superposed for
@@ -641,13 +666,9 @@ def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
     for c in range(n):
         if label[c] == c:
             ux[c], uy[c], om[c] = (sx[c], sy[c], 0.0 if singletons else turn[c]) if mobile[c] else (0.0, 0.0, 0.0)
-    count = _kick_system(b, b.x, b.y, r, nl, p, _mobilities(b, r), ux, uy, om, p.kT * dt, step)
-    sweeps, converged = 0, False
-    while sweeps < SWEEP_LIMIT and not converged:
-        converged = _dashpot_pass(nl.dash, nl.dashc, count, ux, uy, om) <= KICK_TOLERANCE
-        sweeps += 1
-    counters[C_LUB_SWEEPS] += sweeps
-    counters[C_LUB_UNCONVERGED] += not converged
+    mob = _mobilities(b, r)
+    count = _kick_system(b, b.x, b.y, r, nl, p, mob, ux, uy, om, p.kT * dt, step)
+    _solve(nl, count, r, mob, ux, uy, om, KICK_TOLERANCE, KICK_FLOORED, counters)
     _kick_divergence(nl.dash, nl.dashc, count, ux, uy, om)
     for c in range(n):
         if label[c] == c and mobile[c]:

@@ -43,7 +43,8 @@ class Neighbours(NamedTuple):
     #                  (deterministic lubrication only; no rows otherwise)
     dash: np.ndarray  # (pairs, hydro.DASH_COLUMNS): the lubrication dashpot system, row k its k-th pair
     #                   (lubrication only, either mode; no rows otherwise)
-    dashc: np.ndarray  # int64 (pairs, 3): that pair's clusters (of i, of j) and list index
+    dashc: np.ndarray  # int64 (pairs, 4): that pair's clusters (of i, of j), list index and, in Brownian
+    #                    mode, its noise key (hydro.DC_KEY)
     x_ref: np.ndarray  # m, positions at the build
     y_ref: np.ndarray  # m
 
@@ -331,7 +332,7 @@ def neighbour_list(b, p, group, capacity, bounds=None):
     solved = p.lubrication  # (the dashpot system's rows, in either mode)
     return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
                       np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 5)),
-                      np.empty((m if solved else 0, DASH_COLUMNS)), np.empty((m if solved else 0, 3), np.int64),
+                      np.empty((m if solved else 0, DASH_COLUMNS)), np.empty((m if solved else 0, 4), np.int64),
                       b.x.copy(), b.y.copy())
 
 

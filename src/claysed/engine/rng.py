@@ -206,3 +206,15 @@ def normal_pair(seed, step, index, stream):
     k = 2 * (index & 1)
     return (_normal(w[k], seed, step, index >> 1, stream, k),
             _normal(w[k + 1], seed, step, index >> 1, stream, k + 1))
+
+
+@numba.njit(cache=True)
+def normal_of_two(seed, step, index_a, index_b, stream):
+    """The first normal of :func:`normal_pair` for ``index_a`` and for ``index_b`` (the
+    same bits), their two Philox blocks computed together (:func:`_philox4x64_pair`)."""
+    s, q, z, ha, hb = np.uint64(step), np.uint64(stream), np.uint64(0), index_a >> 1, index_b >> 1
+    a0, a1, a2, a3, b0, b1, b2, b3 = _philox4x64_pair(s, np.uint64(ha), q, z, s, np.uint64(hb), q, z,
+                                                      np.uint64(seed), _KEY1)
+    ka, kb = 2 * (index_a & 1), 2 * (index_b & 1)
+    return (_normal((a0, a1, a2, a3)[ka], seed, step, ha, stream, ka),
+            _normal((b0, b1, b2, b3)[kb], seed, step, hb, stream, kb))
