@@ -302,3 +302,45 @@ def test_hydrodynamics_runs_are_bit_identical_for_any_chunking_and_after_resume(
         for name in ("x", "y", "aggregate_id", "bond_time"):
             assert np.array_equal(getattr(whole, name), getattr(other, name), equal_nan=True), name
         assert other.counters == whole.counters
+
+
+def test_member_mobility_bounds_follow_the_body_as_it_turns(tmp_path):
+    # Each member's mobility bound (the stiffness bound, the pair loop and the Brownian
+    # bridge read it) is the largest g^T M g over in-plane directions n, g = (n, rho x n),
+    # rho the member's centre from the centre of mobility.  The engine computes it when a
+    # cluster's tensor is stored and keeps it while the rigid body turns (the bound is the
+    # same in every frame).  Here it is recomputed from scratch at the turned positions: M
+    # from cluster_mobility there, the maximum over 7,200 directions (grid error ~1e-7).
+    from claysed.engine import clusters, run
+    from claysed.engine.initial import make_initial_state
+
+    radii = np.array([150e-9, 250e-9, 100e-9])
+    x = 10e-6 + np.array([0.0, 400.7e-9, -20e-9])
+    y = 10e-6 + np.array([0.0, 0.0, 250.7e-9])
+    path = tmp_path / "trimer.csv"
+    pd.DataFrame({"x": x, "y": y, "diameter": 2 * radii}).to_csv(path, index=False)
+    cfg = load_config({"physics": {"cluster_hydrodynamics": "kirkwood_riseman"},
+                       "particles": {"num_particles": 3, "diameter_min": 200e-9, "diameter_max": 500e-9,
+                                     "min_initial_gap": 0.0, "initial_state_csv": str(path)},
+                       "domain": {"box_width": 40e-6, "box_height": 40e-6}})
+    initial = make_initial_state(cfg)
+    p, b, w, _ = run._setup(cfg, initial, x.copy(), y.copy(), np.zeros(3, np.int64), np.ones(3, np.bool_),
+                            np.full(3, np.nan))
+    hydro.begin(w, p)
+    r = w.rig
+    clusters.cluster_geometry(b, b.x, b.y, r, False)  # stores the tensor in this frame
+    stored = r.hbody[0].copy()
+    theta = np.linspace(0.0, 2 * np.pi, 7200, endpoint=False)
+    n = np.stack([np.cos(theta), np.sin(theta)])
+    for angle in (0.0, 0.7, 2.9, -1.3):
+        c, s = math.cos(angle), math.sin(angle)
+        b.x[:] = x[0] + c * (x - x[0]) - s * (y - y[0])
+        b.y[:] = y[0] + s * (x - x[0]) + c * (y - y[0])
+        clusters.cluster_geometry(b, b.x, b.y, r, False)
+        np.testing.assert_array_equal(r.hbody[0], stored)  # turned, not stored again
+        mxx, mxy, myy, mrr, cx, cy = hydro.cluster_mobility(b.x.copy(), b.y.copy(), radii, MU)
+        for k in range(3):
+            rx, ry = b.x[k] - cx, b.y[k] - cy
+            cross = rx * n[1] - ry * n[0]
+            bound = (mxx * n[0] ** 2 + 2 * mxy * n[0] * n[1] + myy * n[1] ** 2 + mrr * cross**2).max()
+            assert r.mobility[k] == pytest.approx(bound, rel=1e-6), (angle, k)

@@ -238,6 +238,16 @@ def _members(label, r):
     return order, first
 
 
+@numba.njit(cache=True, inline="always")
+def _contact_bound(mxx, mxy, myy, mrr, rx, ry):
+    """Largest mobility of a member's centre at rho = (rx, ry) from the centre of mobility
+    along any in-plane direction n: g^T M g, g = (n, rho x n), the top eigenvalue of
+    M_tt + Mrr [rho_y^2, -rho_x rho_y; -rho_x rho_y, rho_x^2].  A rigid rotation turns M_tt
+    and rho together, so the bound is the same in every frame."""
+    a, off, d = mxx + mrr * ry * ry, mxy - mrr * rx * ry, myy + mrr * rx * rx
+    return 0.5 * (a + d) + math.sqrt(0.25 * (a - d) ** 2 + off * off)
+
+
 @numba.njit(cache=True)
 def _store(b, x, y, r, c, members, mu):
     """Compute cluster c's mobility at the members' positions and keep it in the frame of
@@ -252,6 +262,8 @@ def _store(b, x, y, r, c, members, mu):
     r.hbody[c, 4], r.hbody[c, 5] = px - x[c], py - y[c]
     r.hbody[c, 6], r.hbody[c, 7] = x[far] - x[c], y[far] - y[c]
     r.href[c] = far
+    for k in members:  # the members' mobility bounds, which rotate with the body unchanged
+        r.hbound[k] = _contact_bound(mxx, mxy, myy, mrr, x[k] - px, y[k] - py)
 
 
 @numba.njit(cache=True, inline="always")
@@ -277,6 +289,7 @@ def kirkwood_riseman_geometry(b, x, y, r):
     the members' contact-point mobility bounds from that tensor."""
     label, mobile, zeta, radius = b.label, b.mobile, b.zeta, b.radius  # (out of the records once:
     hsig, hbody, hlab, href, cx, cy, mobility = r.hsig, r.hbody, r.hlab, r.href, r.cx, r.cy, r.mobility  # ARCHITECTURE.md)
+    hbound = r.hbound
     order, first = _members(label, r)
     for c in range(x.size):
         count = first[c + 1] - first[c]
@@ -297,13 +310,8 @@ def kirkwood_riseman_geometry(b, x, y, r):
         ox, oy = hbody[c, 4], hbody[c, 5]  # the centre of mobility, from the label member
         cx[c] = x[c] + cs * ox - sn * oy
         cy[c] = y[c] + sn * ox + cs * oy
-        for m in range(lo, hi):
-            k = order[m]
-            # largest mobility of member k's centre along any in-plane direction n:
-            # g^T M g, g = (n, rho x n), the top eigenvalue of M_tt + Mrr [rho_y^2, -rho_x rho_y; ., rho_x^2]
-            rx, ry = x[k] - cx[c], y[k] - cy[c]
-            a, off, d = mxx + mrr * ry * ry, mxy - mrr * rx * ry, myy + mrr * rx * rx
-            mobility[k] = 0.5 * (a + d) + math.sqrt(0.25 * (a - d) ** 2 + off * off)
+        for m in range(lo, hi):  # (each member's, from the stored frame: _contact_bound)
+            mobility[order[m]] = hbound[order[m]]
 
 
 @numba.njit(cache=True)
@@ -374,8 +382,8 @@ def beta_and_slope(gap, r1, r2, cutoff):
 def _mobilities(b, r):
     """Per cluster root c, a row (kind, a, b, c, d) of r.hmob (returned): _DEPOSITED (zeros);
     _FREE with the free-draining mobility (1/czeta, 0, 1/czeta, 1/cxi); _TENSOR with its
-    Kirkwood-Riseman tensor (Mxx, Mxy, Myy, Mrr) in the lab frame.  Rows of particles that are not roots are left as they are:
-    the sweep reads roots only."""
+    Kirkwood-Riseman tensor (Mxx, Mxy, Myy, Mrr) in the lab frame.  Rows of particles that
+    are not roots are left as they are: the sweep reads roots only."""
     n, label, mobile, hon, hsig, hlab, czeta, cxi = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab, r.czeta, r.cxi
     mob = r.hmob
     for c in range(n):
@@ -566,7 +574,7 @@ def _dashpot_pass(dash, dashc, count, ux, uy, om, tolerance, floored):
 
 
 @numba.njit(cache=True)
-def _solve(nl, count, r, mob, ux, uy, om, tolerance, floored, counters):
+def _solve(nl, count, ux, uy, om, tolerance, floored, counters):
     """Gauss-Seidel sweeps of the dashpot system's rows 0..count-1 over the rates
     (ux, uy, om) until no pair changes by more than ``tolerance`` in a sweep, or
     SWEEP_LIMIT sweeps; counters C_LUB_SWEEPS and C_LUB_UNCONVERGED count them."""
@@ -634,7 +642,7 @@ def lubricate(b, x, y, r, nl, p, singletons, counters):
     ux, uy, om = _rates(b, r, singletons)
     mob = _mobilities(b, r)
     count, largest = _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om)
-    _solve(nl, count, r, mob, ux, uy, om, SWEEP_TOLERANCE, False, counters)
+    _solve(nl, count, ux, uy, om, SWEEP_TOLERANCE, False, counters)
     largest = max(largest, _dashpot_rates(nl.dash, nl.dashc, count, nl.lub, ux, uy, om))
     label, mobile, cfx, cfy, ctq, czeta, cxi = b.label, b.mobile, r.cfx, r.cfy, r.ctq, r.czeta, r.cxi
     for c in range(x.size):
@@ -654,9 +662,10 @@ def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
     impulse, of variance 2 kT dt c_p (c_p = (beta_p - 1) / m_p, along n), and the dashpot
     system (R + sum_p c_p g_p g_p^T) X = R X0 is solved by the Gauss-Seidel sweeps of
     :func:`lubricate` (from zero forces) until no pair's relative normal displacement changes
-    by more than KICK_TOLERANCE of the larger of itself and its thermal rms.  The drift is then M_lub F dt and the noise has
-    covariance 2 kT dt M_lub, M_lub = (R + sum_p c_p g_p g_p^T)^-1, with no square root of
-    it to take (Ball & Melrose 1997).  Each pair then adds the divergence drift
+    by more than KICK_TOLERANCE of the larger of itself and its thermal rms.  The drift is
+    then M_lub F dt and the noise has covariance 2 kT dt M_lub,
+    M_lub = (R + sum_p c_p g_p g_p^T)^-1, with no square root of it to take (Ball & Melrose
+    1997).  Each pair then adds the divergence drift
     kT dt m [d(1/beta)/dr + (1/beta - 1)/r] along n (exact for two bodies, superposed for
     more).  For two bodies this is the Euler-Maruyama step of the Honig relative mobility:
     relative normal drift / beta, noise variance 2 (D_i + D_j) dt / beta."""
@@ -668,7 +677,7 @@ def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
             ux[c], uy[c], om[c] = (sx[c], sy[c], 0.0 if singletons else turn[c]) if mobile[c] else (0.0, 0.0, 0.0)
     mob = _mobilities(b, r)
     count = _kick_system(b, b.x, b.y, r, nl, p, mob, ux, uy, om, p.kT * dt, step)
-    _solve(nl, count, r, mob, ux, uy, om, KICK_TOLERANCE, KICK_FLOORED, counters)
+    _solve(nl, count, ux, uy, om, KICK_TOLERANCE, KICK_FLOORED, counters)
     _kick_divergence(nl.dash, nl.dashc, count, ux, uy, om)
     for c in range(n):
         if label[c] == c and mobile[c]:

@@ -112,6 +112,7 @@ class Rigid(NamedTuple):
     # lubrication's scratch (hydro.lubricate, hydro.lubricate_kicks), per cluster at its label:
     hmob: np.ndarray  # float64[n, 5], each cluster's mobility row (hydro._mobilities)
     hrate: np.ndarray  # float64[6, n]: rows 0-2 the rates (or a Brownian step's kicks) being swept (rows 3-5 unused since session 11)
+    hbound: np.ndarray  # float64[n], per member: its contact-point mobility bound from its cluster's stored tensor (hydro._store)
 
 
 _PLAIN = Rigid._fields.index("hon")  # the float64[n] fields at the head of Rigid
@@ -125,7 +126,7 @@ def new_rigid(n: int, hydro: bool = True) -> Rigid:
     m = n if hydro else 1
     return Rigid(*plain, np.zeros(1, np.bool_), np.full((m, 3), -1, np.int64), np.zeros(m, np.int64),
                  np.zeros((m, 8)), np.zeros((m, 4)), np.full(m, -1, np.int64), np.zeros(m, np.int64),
-                 np.zeros(m + 1, np.int64), np.zeros((m, 5)), np.zeros((6, m)))
+                 np.zeros(m + 1, np.int64), np.zeros((m, 5)), np.zeros((6, m)), np.zeros(m))
 
 
 # counters (int64 array) accumulated by the integrators
