@@ -52,7 +52,6 @@ SWEEP_LIMIT = 1000
 # The solved displacements are then within ~1e-3 of that rms of the exact solve (1e-4 to
 # 1e-3 measured: docs/engine.md), far below any statistical test and the step's own error.
 KICK_TOLERANCE = 1e-3
-KICK_FLOORED = True
 
 # The Honig factor goes smoothly (C1 smoothstep) to free draining between this fraction of
 # the interaction cutoff and the cutoff: beyond the cutoff no pair is listed, and a jump of
@@ -399,23 +398,23 @@ def _mobilities(b, r):
 
 
 @numba.njit(cache=True, inline="always")
-def _times(kind, m1, m2, m3, m4, fx, fy, tq):
+def _times(m1, m2, m3, m4, fx, fy, tq):
     """A cluster's rates (vx, vy, omega) under force (fx, fy) and torque tq about its drag
-    centre, from its row (kind, m1..m4) of :func:`_mobilities`: a symmetric tensor times
-    (fx, fy) and m4 tq for every kind (a deposited row is zeros; a free one has m2 = 0)."""
+    centre, from its row's m1..m4 of :func:`_mobilities`: a symmetric tensor times (fx, fy)
+    and m4 tq for every kind (a deposited row is zeros; a free one has m2 = 0)."""
     return m1 * fx + m2 * fy, m2 * fx + m3 * fy, m4 * tq
 
 
 @numba.njit(cache=True, inline="always")
-def _responses(xi, yi, ci_x, ci_y, xj, yj, cj_x, cj_y, nx, ny, ki, i1, i2, i3, i4, kj, j1, j2, j3, j4):
+def _responses(xi, yi, ci_x, ci_y, xj, yj, cj_x, cj_y, nx, ny, i1, i2, i3, i4, j1, j2, j3, j4):
     """A pair's normal Jacobian and responses, from floats only: the lever arms' n
     components ai, aj (rho x n) of member i at (xi, yi) and j about their clusters' drag
     centres, the velocity responses (vx, vy, omega) of i's and j's cluster (mobility rows
-    (k, m1..m4) of :func:`_mobilities`) to a unit force along n at the member, and the
+    m1..m4 of :func:`_mobilities`) to a unit force along n at the member, and the
     pair's normal mobility m.  Returns (ai, aj, vix, viy, wi, vjx, vjy, wj, m)."""
     ai, aj = (xi - ci_x) * ny - (yi - ci_y) * nx, (xj - cj_x) * ny - (yj - cj_y) * nx
-    vix, viy, wi = _times(ki, i1, i2, i3, i4, nx, ny, ai)
-    vjx, vjy, wj = _times(kj, j1, j2, j3, j4, nx, ny, aj)
+    vix, viy, wi = _times(i1, i2, i3, i4, nx, ny, ai)
+    vjx, vjy, wj = _times(j1, j2, j3, j4, nx, ny, aj)
     return ai, aj, vix, viy, wi, vjx, vjy, wj, vix * nx + viy * ny + wi * ai + vjx * nx + vjy * ny + wj * aj
 
 
@@ -467,7 +466,7 @@ def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
             nx, ny = dx / dist, dy / dist
             ai, aj, vix, viy, wi, vjx, vjy, wj, m = _responses(
                 x[i], y[i], cx[ci], cy[ci], x[j], y[j], cx[cj], cy[cj], nx, ny,
-                mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
+                mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
             if m == 0.0:
                 continue
             k, keep = count, 1.0 / beta
@@ -529,7 +528,7 @@ def _dashpot_system(b, x, y, r, nl, p, mob, ux, uy, om):
             nx, ny = min_image(x[j] - x[i], p.box_w, p.periodic) / dist, min_image(y[j] - y[i], p.box_h, p.periodic_y) / dist
             ai, aj, vix, viy, wi, vjx, vjy, wj, m = _responses(
                 x[i], y[i], cx[ci], cy[ci], x[j], y[j], cx[cj], cy[cj], nx, ny,
-                mob[ci, 0], mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 0], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
+                mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
             if m == 0.0:
                 continue
             k, f, keep = count, lub[t, LUB_FORCE], 1.0 / lub[t, LUB_BETA]
@@ -677,7 +676,7 @@ def lubricate_kicks(b, p, w, nl, dt, step, singletons, counters):
             ux[c], uy[c], om[c] = (sx[c], sy[c], 0.0 if singletons else turn[c]) if mobile[c] else (0.0, 0.0, 0.0)
     mob = _mobilities(b, r)
     count = _kick_system(b, b.x, b.y, r, nl, p, mob, ux, uy, om, p.kT * dt, step)
-    _solve(nl, count, ux, uy, om, KICK_TOLERANCE, KICK_FLOORED, counters)
+    _solve(nl, count, ux, uy, om, KICK_TOLERANCE, True, counters)
     _kick_divergence(nl.dash, nl.dashc, count, ux, uy, om)
     for c in range(n):
         if label[c] == c and mobile[c]:
