@@ -10,7 +10,7 @@ import numba
 from claysed.forces.kernels import pair_energy, pair_force
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def net_pair_force(gap, r1, r2, psi1, psi2, p):
     """Net pair force (N, > 0 repulsive) at surface gap ``gap`` (m) of spheres of radii
     r1, r2 (m) and surface potentials psi1, psi2 (V)."""

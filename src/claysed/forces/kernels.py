@@ -17,6 +17,13 @@ source file changes.  An njit function in another module that calls these kernel
 stale compiled copy after a kernel changes: delete that module's ``__pycache__/*.nbi,*.nbc``
 (or touch its file).  The NumPy ufuncs below live in this file for that reason.
 
+Inlining
+--------
+The force laws that the engine evaluates per pair (``pair_force`` and the laws it sums) are
+``inline="always"``: with the model code a run-time argument, LLVM would otherwise call
+``van_der_waals_force`` (its retarded branch makes it large) per pair, 25 % slower in the
+pair loop (ARCHITECTURE.md, "Hot loops and Numba calls").
+
 Gap floor
 ---------
 The engine may pass a negative gap (overlap).  The Born wall stays linear for any gap.  The
@@ -116,7 +123,7 @@ def _log_one_minus_exp(kd):
     return math.log1p(-math.exp(-kd))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def double_layer_force(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_voltage):
     """Double-layer force (N, positive = repulsive) of law ``model`` at surface gap ``gap``."""
     d = max(gap, GAP_FLOOR)
@@ -166,7 +173,7 @@ def double_layer_energy(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_
     return 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _hamaker_force(d, r1, r2, hamaker):
     """Exact Hamaker (1937) sphere-sphere force (N, < 0) at gap d > 0."""
     u = d * (d + 2.0 * r1 + 2.0 * r2)
@@ -218,7 +225,7 @@ def _retardation_slope(d):
     return RETARDATION_B / RETARDATION_WAVELENGTH * q
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def van_der_waals_force(model, gap, r1, r2, hamaker):
     """Van der Waals force (N, negative = attractive) of law ``model`` at surface gap ``gap``."""
     d = max(gap, GAP_FLOOR)
@@ -251,7 +258,7 @@ def van_der_waals_energy(model, gap, r1, r2, hamaker):
     return 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def born_force(gap, born_gap, born_stiffness):
     """Born wall force (N, repulsive): ``born_stiffness * (born_gap - gap)`` below ``born_gap``."""
     return born_stiffness * max(born_gap - gap, 0.0)
@@ -264,7 +271,7 @@ def born_energy(gap, born_gap, born_stiffness):
     return 0.5 * born_stiffness * delta * delta
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def pair_force(
     gap,
     r1,
