@@ -355,26 +355,38 @@ def kirkwood_riseman_noise(mxx, mxy, myy, mrr, kT, dt, n1, n2, n3):
 _DEPOSITED, _FREE, _TENSOR = -1.0, 0.0, 1.0
 
 
-@numba.njit(cache=True)
-def beta_and_slope(gap, r1, r2, cutoff):
-    """(beta, d(1/beta)/dgap (1/m)) of :func:`lubrication_beta`, the slope in closed form:
-    the Honig fit's derivative, times the taper's, plus the taper's own slope; 0 below the
-    gap floor, where beta is held constant.  beta has the bits of lubrication_beta."""
+@numba.njit(cache=True, inline="always")
+def _beta_terms(gap, r1, r2, cutoff):
+    """(beta, d(1/beta)/dgap (1/m), 1/beta) of :func:`lubrication_beta`, the slope in
+    closed form: below the taper -(N' D - N D') (du/dh) / N^2 for the Honig fit
+    beta(u) = N / D, in the taper the fit's derivative times the taper's plus the taper's
+    own slope; 0 below the gap floor, where beta is held constant.  beta has the bits of
+    lubrication_beta.  (Inlined, with four divisions below the taper: the Brownian gather
+    calls it for every lubricated pair of every step.)"""
     h = max(gap, GAP_FLOOR)
     u = h * (r1 + r2) / (2.0 * r1 * r2)  # h / a_h, as honig_beta
-    scale = (r1 + r2) / (2.0 * r1 * r2)  # du/dh
     num, den = 6.0 * u * u + 13.0 * u + 2.0, 6.0 * u * u + 4.0 * u
     beta = num / den
-    dbeta = ((12.0 * u + 13.0) * den - num * (12.0 * u + 4.0)) / (den * den) * scale if gap > GAP_FLOOR else 0.0
+    # N' D - N D' with N' = 12 u + 13, D' = 12 u + 4; du/dh = (r1 + r2) / (2 r1 r2)
+    dnum = ((12.0 * u + 13.0) * den - num * (12.0 * u + 4.0)) * (r1 + r2) if gap > GAP_FLOOR else 0.0
+    if gap <= TAPER_START * cutoff:  # (s <= 0 below, without its division)
+        return beta, -dnum / (2.0 * r1 * r2 * num * num), 1.0 / beta
     s = (gap - TAPER_START * cutoff) / ((1.0 - TAPER_START) * cutoff)
-    if s <= 0.0:
-        return beta, -dbeta / (beta * beta)
     if s >= 1.0:
-        return 1.0, 0.0
+        return 1.0, 0.0, 1.0
+    dbeta = dnum / (2.0 * r1 * r2 * den * den)
     keep = 1.0 - s * s * (3.0 - 2.0 * s)
     tapered = 1.0 + (beta - 1.0) * keep
     dtapered = dbeta * keep - (beta - 1.0) * 6.0 * s * (1.0 - s) / ((1.0 - TAPER_START) * cutoff)
-    return tapered, -dtapered / (tapered * tapered)
+    inverse = 1.0 / tapered
+    return tapered, -dtapered * inverse * inverse, inverse
+
+
+@numba.njit(cache=True)
+def beta_and_slope(gap, r1, r2, cutoff):
+    """(beta, d(1/beta)/dgap (1/m)) of :func:`lubrication_beta` (:func:`_beta_terms`)."""
+    beta, slope, _ = _beta_terms(gap, r1, r2, cutoff)
+    return beta, slope
 
 
 @numba.njit(cache=True)
@@ -460,22 +472,24 @@ def _kick_system(b, x, y, r, nl, p, mob, ux, uy, om, kT_dt, step):
             gap = dist - radius[i] - radius[j]
             if gap >= p.cutoff or gap < p.inner_gap:
                 continue
-            beta, slope = beta_and_slope(gap, radius[i], radius[j], p.cutoff)
+            beta, slope, keep = _beta_terms(gap, radius[i], radius[j], p.cutoff)
             if beta == 1.0:  # (rounded to free draining at the taper's end)
                 continue
-            nx, ny = dx / dist, dy / dist
+            inverse_dist = 1.0 / dist
+            nx, ny = dx * inverse_dist, dy * inverse_dist
             ai, aj, vix, viy, wi, vjx, vjy, wj, m = _responses(
                 x[i], y[i], cx[ci], cy[ci], x[j], y[j], cx[cj], cy[cj], nx, ny,
                 mob[ci, 1], mob[ci, 2], mob[ci, 3], mob[ci, 4], mob[cj, 1], mob[cj, 2], mob[cj, 3], mob[cj, 4])
             if m == 0.0:
                 continue
-            k, keep = count, 1.0 / beta
+            k, inverse_m = count, 1.0 / m
             dash[k, D_NX], dash[k, D_NY], dash[k, D_AI], dash[k, D_AJ], dash[k, D_M] = nx, ny, ai, aj, m
             dash[k, D_RI], dash[k, D_RI + 1], dash[k, D_RI + 2] = vix, viy, wi
             dash[k, D_RJ], dash[k, D_RJ + 1], dash[k, D_RJ + 2] = vjx, vjy, wj
-            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_FLOOR] = (1.0 - keep) / m, keep, math.sqrt(2.0 * kT_dt * m * keep)
-            dash[k, D_SLOPE] = kT_dt * (slope + (keep - 1.0) / dist)
-            dash[k, D_F] = math.sqrt(2.0 * kT_dt * (beta - 1.0) / m)  # (the force's amplitude, until drawn)
+            dash[k, D_GAIN], dash[k, D_KEEP], dash[k, D_FLOOR] = (1.0 - keep) * inverse_m, keep, math.sqrt(
+                2.0 * kT_dt * m * keep)
+            dash[k, D_SLOPE] = kT_dt * (slope + (keep - 1.0) * inverse_dist)
+            dash[k, D_F] = math.sqrt(2.0 * kT_dt * (beta - 1.0) * inverse_m)  # (the force's amplitude, until drawn)
             dashc[k, 0], dashc[k, 1], dashc[k, 2], dashc[k, DC_KEY] = ci, cj, t, i * x.size + j
             count += 1
     for k in range(0, count, 2):  # the forces, two pairs' Philox blocks at a time (the last maybe twice)
