@@ -21,8 +21,8 @@ Inlining
 --------
 The force laws that the engine evaluates per pair (``pair_force`` and the laws it sums) are
 ``inline="always"``: with the model code a run-time argument, LLVM would otherwise call
-``van_der_waals_force`` (its retarded branch makes it large) per pair, 25 % slower in the
-pair loop (ARCHITECTURE.md, "Hot loops and Numba calls").
+``van_der_waals_force`` (its retarded branch makes it large) per pair: a law took 17.1
+instead of 13.7 ns in a tight loop (ARCHITECTURE.md, "Hot loops and Numba calls").
 
 Gap floor
 ---------
