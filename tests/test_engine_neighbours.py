@@ -114,3 +114,47 @@ def test_brownian_trajectory_does_not_depend_on_the_skin():
         for key, value in first.counters.items():
             if key != "neighbour_rebuilds":
                 assert other.counters[key] == value, key
+
+
+def test_transpose_lists_each_column_in_increasing_rows():
+    x, y, radius, label, box = _system()
+    start, idx = neighbours.build_neighbours(x, y, radius, label, box, True, 1.6e-6)
+    tstart, tpair, towner = neighbours.transpose_neighbours(start, idx)
+    row_of = np.repeat(np.arange(x.size), np.diff(start))
+    for j in range(x.size):
+        entries = tpair[tstart[j]:tstart[j + 1]]
+        # column j: every listed pair (i, j), by increasing i, each entry naming its j
+        np.testing.assert_array_equal(entries, np.flatnonzero(idx == j))
+        assert np.all(np.diff(row_of[entries]) > 0)
+        assert np.all(towner[tstart[j]:tstart[j + 1]] == j)
+    assert tstart[-1] == idx.size
+
+
+@pytest.mark.parametrize("bounds", [[0, 400], [0, 1, 133, 399, 400]])
+def test_barrier_candidates_are_the_pairs_whose_gap_ends_below_the_reach(bounds):
+    from claysed.engine.brownian import _candidates
+
+    x0, y0, radius, label, box = _system()
+    reach = 0.4e-6
+    start, idx = neighbours.build_neighbours(x0, y0, radius, label, box, True, 1.6e-6)
+    row_of = np.repeat(np.arange(x0.size), np.diff(start))
+
+    def gaps(x, y):
+        dx = x[idx] - x[row_of]
+        dx -= box * np.floor(dx / box + 0.5)
+        return np.hypot(dx, y[idx] - y[row_of]) - radius[row_of] - radius[idx]
+
+    rng = np.random.default_rng(11)
+    x, y = x0 + rng.normal(scale=0.1e-6, size=x0.size), y0 + rng.normal(scale=0.1e-6, size=x0.size)
+    mobile = np.ones(x0.size, np.bool_)
+    mobile[label[::5]] = False  # some clusters deposited: a pair of two of them is no candidate
+    gap0 = gaps(x0, y0)
+    gap0[::9] = np.inf  # as the force pass leaves the pairs it skipped
+    gap1 = gaps(x, y)
+    moved = 2.0 * np.hypot(x - x0, y - y0).max()
+    want = np.flatnonzero((gap1 < reach) & (gap0 < reach + moved) & (label[row_of] != label[idx])
+                          & (mobile[label[row_of]] | mobile[label[idx]]))
+    assert 20 < want.size < idx.size // 4
+    got = _candidates(x, y, radius, label, mobile, start, idx, reach, box, True, 1.0, False, gap0, moved,
+                      np.array(bounds))
+    np.testing.assert_array_equal(got, want)

@@ -351,23 +351,29 @@ def release_traps(b, p, w, t, counters, fault):
 def _candidate_rows(lo, hi, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y,
                     gap0, moved):
     """The candidates of rows lo..hi-1 (:func:`_candidates`), written in list order from
-    out[start[lo]] on (the rows' own pair slots, so chunks never overlap); returns their count."""
+    out[start[lo]] on (the rows' own pair slots, so chunks never overlap); returns their count.
+    (One flat loop over the rows' pairs, the row i of a pair found only for the few that
+    pass the gap0 test: a loop per row mispredicted its exit at most of a large system's
+    short rows, 7.2 against about 0.2 ns a pair at N = 70,000.)"""
     count = start[lo]
-    for i in range(lo, hi):
-        for t in range(start[i], start[i + 1]):
-            if gap0[t] >= reach + moved:
-                continue
-            j = idx[t]
-            if label[i] == label[j] or not (mobile[label[i]] or mobile[label[j]]):
-                continue
-            dx = min_image(x[j] - x[i], box_w, periodic)
-            dy = min_image(y[j] - y[i], box_h, periodic_y)
-            dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
-            if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
-                continue
-            if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
-                out[count] = t
-                count += 1
+    limit = reach + moved
+    i = lo
+    for t in range(start[lo], start[hi]):
+        if gap0[t] >= limit:
+            continue
+        while start[i + 1] <= t:  # the row of pair t (rows in order; i only grows)
+            i += 1
+        j = idx[t]
+        if label[i] == label[j] or not (mobile[label[i]] or mobile[label[j]]):
+            continue
+        dx = min_image(x[j] - x[i], box_w, periodic)
+        dy = min_image(y[j] - y[i], box_h, periodic_y)
+        dist_sq, outer = dx * dx + dy * dy, radius[i] + radius[j] + reach
+        if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
+            continue
+        if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
+            out[count] = t
+            count += 1
     return count - start[lo]
 
 

@@ -34,6 +34,8 @@ class Neighbours(NamedTuple):
     idx: np.ndarray  # int64[pairs]: j of each listed pair, increasing within a row
     tstart: np.ndarray  # int64[n+1]: column j is tpair[tstart[j]:tstart[j+1]]
     tpair: np.ndarray  # int64[pairs]: pair index (into idx) of each (i, j), increasing i
+    towner: np.ndarray  # int64[pairs]: the column j of each entry of tpair (a pass over the entries
+    #                     in one flat loop needs no inner loop per column: see pairs._gather_rows)
     pfx: np.ndarray  # N, per pair: force on j (summed by the column pass)
     pfy: np.ndarray  # N
     capture: np.ndarray  # uint8, per pair: capture code of the step's first force pass
@@ -299,7 +301,9 @@ def build_neighbours(x, y, radius, label, box_w, periodic, reach, box_h=1.0, per
 @numba.njit(cache=True)
 def transpose_neighbours(start, idx):
     """For each particle j, the listed pairs (i, j) with i < j, as CSR arrays
-    (tstart[n+1], tpair) of pair indices into ``idx``, in increasing i."""
+    (tstart[n+1], tpair) of pair indices into ``idx``, in increasing i, and the column j
+    of each entry (towner).  (One loop over the pairs in list order, which is increasing i:
+    a loop per row mispredicts its exit at every short row of a large system.)"""
     n = start.size - 1
     tstart = np.zeros(n + 1, np.int64)
     for t in range(idx.size):
@@ -308,12 +312,13 @@ def transpose_neighbours(start, idx):
         tstart[j + 1] += tstart[j]
     fill = tstart[:-1].copy()
     tpair = np.empty(idx.size, np.int64)
-    for i in range(n):
-        for t in range(start[i], start[i + 1]):
-            j = idx[t]
-            tpair[fill[j]] = t
-            fill[j] += 1
-    return tstart, tpair
+    towner = np.empty(idx.size, np.int64)
+    for t in range(idx.size):
+        j = idx[t]
+        tpair[fill[j]] = t
+        towner[fill[j]] = j
+        fill[j] += 1
+    return tstart, tpair, towner
 
 
 @numba.njit(cache=True)
@@ -326,11 +331,11 @@ def neighbour_list(b, p, group, capacity, bounds=None):
     ``capacity``, ``bounds``: see :func:`build_neighbours` (0: two passes)."""
     start, idx = build_neighbours(b.x, b.y, b.radius, group, p.box_w, p.periodic, p.cutoff + p.skin, p.box_h,
                                   p.periodic_y, capacity, bounds)
-    tstart, tpair = transpose_neighbours(start, idx)
+    tstart, tpair, towner = transpose_neighbours(start, idx)
     m = idx.size
     lubricated = p.lubrication and not p.brownian  # (the pair pass's rows of the lubricated pairs)
     solved = p.lubrication  # (the dashpot system's rows, in either mode)
-    return Neighbours(start, idx, tstart, tpair, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
+    return Neighbours(start, idx, tstart, tpair, towner, np.empty(m), np.empty(m), np.zeros(m, np.uint8),
                       np.zeros(m, np.uint8), np.full(m, np.inf), np.zeros((m if lubricated else 0, 5)),
                       np.empty((m if solved else 0, DASH_COLUMNS)), np.empty((m if solved else 0, 4), np.int64),
                       b.x.copy(), b.y.copy())

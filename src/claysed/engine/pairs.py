@@ -97,13 +97,16 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
 @numba.njit(cache=True)
 def _gather_rows(lo, hi, nl, fx, fy):
     """Add to fx[j], fy[j] (j in lo..hi-1) the forces stored by :func:`_pair_rows` for
-    the pairs (i, j), i < j, in increasing i."""
-    tstart, tpair, pfx, pfy = nl.tstart, nl.tpair, nl.pfx, nl.pfy
-    for j in range(lo, hi):
-        for s in range(tstart[j], tstart[j + 1]):
-            t = tpair[s]
-            fx[j] += pfx[t]
-            fy[j] += pfy[t]
+    the pairs (i, j), i < j, in increasing i.  (One flat loop over the columns' entries,
+    nl.towner naming each entry's j: a loop per column mispredicted its exit at most of a
+    large system's short columns, 8.0 against 3.4 ns a particle at N = 70,000; the sums
+    are added in the same order.)"""
+    tstart, tpair, towner, pfx, pfy = nl.tstart, nl.tpair, nl.towner, nl.pfx, nl.pfy
+    for s in range(tstart[lo], tstart[hi]):
+        j = towner[s]
+        t = tpair[s]
+        fx[j] += pfx[t]
+        fy[j] += pfy[t]
 
 
 @numba.njit(cache=True, parallel=True)
