@@ -137,6 +137,8 @@ def double_layer_force(model, gap, r1, r2, psi1, psi2, kappa, epsilon, thermal_v
     if model == DL_HHF_CONSTANT_POTENTIAL:
         s = psi1 + psi2
         t = psi1 - psi2
+        if t == 0.0:  # equal potentials: the second term is +0 (the same bits, one division fewer)
+            return math.pi * epsilon * kappa * a * x * (s * s / (1.0 + x))
         return math.pi * epsilon * kappa * a * x * (s * s / (1.0 + x) - t * t / one_minus_x)
     if model == DL_CONSTANT_CHARGE_PAPER_EQ1:
         s = psi1 + psi2
