@@ -354,7 +354,7 @@ def _candidate_rows(lo, hi, out, x, y, radius, label, mobile, start, idx, reach,
     out[start[lo]] on (the rows' own pair slots, so chunks never overlap); returns their count.
     (One flat loop over the rows' pairs, the row i of a pair found only for the few that
     pass the gap0 test: a loop per row mispredicted its exit at most of a large system's
-    short rows, 7.2 against about 0.2 ns a pair at N = 70,000.)"""
+    short rows, 7.2 against 1.9 ns a particle at N = 70,000.)"""
     count = start[lo]
     limit = reach + moved
     i = lo
