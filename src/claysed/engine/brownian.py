@@ -159,11 +159,26 @@ def count_members(label, members):
 
 
 @numba.njit(cache=True)
+def _turns(lo, hi, label, mobile, members, q):
+    """The cosine and sine of the turn q.ctq[c] of every mobile cluster c in lo..hi-1 of
+    two or more members (members: count per label) into q.turn_cos, q.turn_sin, once per
+    cluster for :func:`_move_rows`, which moves its members (computed per member, they were
+    half of that pass at 684 members in 109 clusters: 10.7 against 5.1 us; the same bits)."""
+    turn, cs, sn = q.ctq, q.turn_cos, q.turn_sin
+    for c in range(lo, hi):
+        if label[c] == c and mobile[c] and members[c] > 1:
+            cs[c] = math.cos(turn[c])
+            sn[c] = math.sin(turn[c])
+
+
+@numba.njit(cache=True)
 def _move_rows(lo, hi, b, r, q, singletons, members):
     """Particles lo..hi-1: move each member of a mobile cluster rigidly by its cluster's
-    kick in q (turn about the drag centre in r, then translate).  (The arrays are read
-    from local names: through the records, this loop ran six times slower.)"""
-    x, y, label, mobile, cx, cy, sx, sy, turn = b.x, b.y, b.label, b.mobile, r.cx, r.cy, q.cfx, q.cfy, q.ctq
+    kick in q (turn about the drag centre in r by the angle whose cosine and sine
+    :func:`_turns` left in q, then translate).  (The arrays are read from local names:
+    through the records, this loop ran six times slower.)"""
+    x, y, label, mobile, cx, cy, sx, sy = b.x, b.y, b.label, b.mobile, r.cx, r.cy, q.cfx, q.cfy
+    cs, sn = q.turn_cos, q.turn_sin
     for i in range(lo, hi):
         c = label[i]
         if not mobile[c]:
@@ -172,7 +187,7 @@ def _move_rows(lo, hi, b, r, q, singletons, members):
             x[i] += sx[c]
             y[i] += sy[c]
             continue
-        ct, st = math.cos(turn[c]), math.sin(turn[c])
+        ct, st = cs[c], sn[c]
         rx, ry = x[i] - cx[c], y[i] - cy[c]
         x[i] = cx[c] + sx[c] + ct * rx - st * ry
         y[i] = cy[c] + sy[c] + st * rx + ct * ry
@@ -197,10 +212,14 @@ def _move_chunked(bounds, b, p, r, q, w, nl, dt, step, singletons, amplitude, me
         if fused:
             _move_rows(2 * k_lo, min(2 * k_hi, n), b, r, q, True, members)
             singleton_walls(2 * k_lo, min(2 * k_hi, n), b, b.x, b.y, p, side, floor, top, 2.0)
+        elif not singletons and not p.lubrication:  # (the clusters whose kicks this chunk wrote)
+            _turns(2 * k_lo, min(2 * k_hi, n), b.label, b.mobile, members, q)
     if fused:
         return
     if p.lubrication:
         lubricate_kicks(b, p, w, nl, dt, step, singletons, counters)
+        if not singletons:
+            _turns(0, n, b.label, b.mobile, members, q)
     for c in numba.prange(chunks):
         _move_rows(bounds[c], bounds[c + 1], b, r, q, singletons, members)
         if singletons:
@@ -225,6 +244,8 @@ def brownian_move(b, p, w, nl, dt, step, singletons, amplitude, members, bounds,
     _cluster_kicks(0, (b.x.size + 1) // 2, b, p, r, q, dt, step, singletons, amplitude, members)
     if p.lubrication:
         lubricate_kicks(b, p, w, nl, dt, step, singletons, counters)
+    if not singletons:
+        _turns(0, b.x.size, b.label, b.mobile, members, q)
     _move_rows(0, b.x.size, b, r, q, singletons, members)
     enforce_walls(b, b.x, b.y, p, w.push, singletons, 2.0)
 

@@ -99,6 +99,10 @@ class Rigid(NamedTuple):
     ctq: np.ndarray  # N m, net torque about the drag centre
     vx: np.ndarray  # m/s, per particle velocity
     vy: np.ndarray  # m/s
+    # Brownian mode, in w.rig_p (the step's kick: cfx, cfy, ctq), per cluster of two or
+    # more members: cos and sin of its turn ctq (brownian._turns), once per cluster
+    turn_cos: np.ndarray
+    turn_sin: np.ndarray
     # Kirkwood-Riseman cluster mobility (claysed.engine.hydro), per cluster at its label:
     hon: np.ndarray  # bool[1], on (set by hydro.begin from Params.cluster_hydro)
     hsig: np.ndarray  # int64[n, 3], members' count, index sum, squared-index sum when stored (-1: none)
