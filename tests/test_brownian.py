@@ -448,6 +448,35 @@ def test_bounded_pair_cache_changes_no_bit():
         assert np.array_equal(getattr(w0.traps, name), getattr(w1.traps, name)), name
 
 
+def test_singleton_geometry_between_depositions_is_the_recomputed_one():
+    # While every cluster is one sphere, brownian.advance moves only the drag centres
+    # (clusters.singleton_centres) and recomputes the drags and mobilities after a
+    # deposition: at the end of a run of singletons that deposit, the work record holds
+    # what cluster_geometry computes from the final state on a fresh record
+    from claysed.engine import brownian, clusters, state as engine_state
+    from claysed.engine.initial import make_initial_state
+
+    cfg = load_config({"physics": {"brownian": True, "ionic_strength": 0.001},  # no captures at 1 mM
+                       "particles": {"num_particles": 200}, "numerics": {"duration": 0.02, "frame_interval": 0.02}})
+    initial = make_initial_state(cfg)
+    n = initial.radius.size
+    x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
+    low = np.argsort(y)[:12]  # the lowest spheres, put within a few capture gaps of the floor
+    y[low] = initial.radius[low] + 3.0 * cfg.numerics.capture_gap
+    p, b, w, _ = run._setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
+                            np.full(n, np.nan))
+    counters, fault = np.zeros(engine_state.NUM_COUNTERS, np.int64), np.zeros(5)
+    status, _ = brownian.advance(b, p, w, 0.0, 0.02, 10**9, counters, fault, run.force_chunks(n, 1))
+    assert status == 0 and clusters.all_single(b.label)
+    deposited = counters[engine_state.C_DEPOSITIONS]
+    assert 3 <= deposited == np.count_nonzero(~b.mobile), deposited
+    fresh = engine_state.new_rigid(n, False)
+    clusters.cluster_geometry(b, b.x, b.y, fresh, True)
+    for name in ("czeta", "cx", "cy", "cxi", "mobility"):
+        assert np.array_equal(getattr(w.rig, name), getattr(fresh, name)), name
+    assert (w.rig.mobility[~b.mobile] == 0.0).all()
+
+
 def test_pair_cache_keeps_the_recently_used_pairs():
     # engine.paircache.slot_of against its definition: a key is found where it was put;
     # a new key takes an empty slot of its bucket first, then the least recently used one

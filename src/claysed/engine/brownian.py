@@ -25,7 +25,8 @@ import numpy as np
 
 from claysed.engine.barrier import capture_probability
 from claysed.engine.bonds import _mark_bonded, deposit, primary_minimum_gap
-from claysed.engine.clusters import all_single, close_to_gap, cluster_geometry, cluster_rates, merge_clusters
+from claysed.engine.clusters import (all_single, close_to_gap, cluster_geometry, cluster_rates, merge_clusters,
+                                     singleton_centres)
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.hydro import begin, kirkwood_riseman_noise, lubricate_kicks, lubrication_beta
 from claysed.engine.neighbours import largest_closing, max_displacement_sq, min_image, neighbour_list, pair_of
@@ -104,6 +105,8 @@ def _cluster_kicks(k_lo, k_hi, b, p, r, q, dt, step, singletons, amplitude, memb
     n, label, mobile, hon, hsig, hlab = b.x.size, b.label, b.mobile, r.hon[0], r.hsig, r.hlab
     fx, fy, torque, czeta, cxi = r.cfx, r.cfy, r.ctq, r.czeta, r.cxi  # (out of the records once:
     sx, sy, turn = q.cfx, q.cfy, q.ctq  # ARCHITECTURE.md, "Hot loops")
+    if singletons:  # each cluster's net force is its sphere's (advance skips cluster_rates)
+        fx, fy = r.fx, r.fy
     g = np.empty(8)
     if singletons and full:
         _single_kicks(k_lo, k_hi, mobile, fx, fy, czeta, amplitude, sx, sy, turn, p.seed, step, dt, g)
@@ -513,14 +516,20 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
     nl = neighbour_list(b, p, w.traps.core, 0)
     counters[C_REBUILDS] += 1
     steps = 0
+    fresh = True  # while singletons: the drags and mobilities of cluster_geometry are to be computed
     while True:
         if steps >= max_steps:
             return FAULT_STEP_LIMIT, t
         if largest_closing(b.x, b.y, nl.x_ref, nl.y_ref, bounds) >= p.skin:
             nl = neighbour_list(b, p, w.traps.core, nl.idx.size + nl.idx.size // 4 + 64, bounds)  # one pass
             counters[C_REBUILDS] += 1
-        cluster_geometry(b, b.x, b.y, r, singletons, bounds)
+        if singletons and not fresh:  # (only the centres move: the same values, 2.5 -> ~1 us at N = 700)
+            singleton_centres(b, r, bounds)
+        else:
+            cluster_geometry(b, b.x, b.y, r, singletons, bounds)
+            fresh = False
         if deposit(b, p, counters):
+            fresh = True
             continue
         if t >= t_end:
             return OK, t
@@ -529,7 +538,8 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         status = check_finite(r.fx, r.fy, t, fault, bounds)
         if status != OK:
             return status, t
-        cluster_rates(b, b.x, b.y, r, singletons, bounds)
+        if not singletons:  # (singletons: the kicks read each sphere's force, r.fx, r.fy)
+            cluster_rates(b, b.x, b.y, r, singletons, bounds)
         dt = step_size(b, p, r, t, t_end)
         step = counters[C_STEPS]
         w.xp[:] = b.x  # the step's start, for the bridge test of barrier_decisions

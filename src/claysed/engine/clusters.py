@@ -51,6 +51,33 @@ def _singleton_geometry_chunked(bounds, b, r):
 
 
 @numba.njit(cache=True)
+def _singleton_centres(lo, hi, b, r):
+    x, y, cx, cy = b.x, b.y, r.cx, r.cy
+    for i in range(lo, hi):
+        cx[i] = x[i]
+        cy[i] = y[i]
+
+
+@numba.njit(cache=True, parallel=True)
+def _singleton_centres_chunked(bounds, b, r):
+    for c in numba.prange(bounds.size - 1):
+        _singleton_centres(bounds[c], bounds[c + 1], b, r)
+
+
+@numba.njit(cache=True)
+def singleton_centres(b, r, bounds):
+    """While every cluster is one sphere, the part of :func:`cluster_geometry` that moves
+    with the particles: each drag centre r.cx, r.cy is its sphere's centre.  The rest
+    (r.czeta, r.cxi, r.mobility) stays what cluster_geometry last left while neither the
+    drags nor ``b.mobile`` have changed since (the Brownian integrator calls it between
+    depositions: :func:`claysed.engine.brownian.advance`).  ``bounds``: as cluster_geometry."""
+    if bounds.size > 2:
+        _singleton_centres_chunked(bounds, b, r)
+        return
+    _singleton_centres(0, b.x.size, b, r)
+
+
+@numba.njit(cache=True)
 def cluster_geometry(b, x, y, r, singletons, bounds=None):
     """Per cluster (at its label): drag sum, drag centre and rotational drag of the
     members at positions (x, y); per particle: the mobility bound 1/zeta_c + rho^2/xi_c
