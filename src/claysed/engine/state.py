@@ -94,7 +94,7 @@ class Rigid(NamedTuple):
     mobility: np.ndarray  # s/kg, per particle: mobility bound of its contact points
     fx: np.ndarray  # N, per particle: external plus pair force
     fy: np.ndarray  # N
-    cfx: np.ndarray  # N, net force
+    cfx: np.ndarray  # N, net force (Brownian mode while every cluster is one sphere: not written, the kicks read fx)
     cfy: np.ndarray  # N
     ctq: np.ndarray  # N m, net torque about the drag centre
     vx: np.ndarray  # m/s, per particle velocity
