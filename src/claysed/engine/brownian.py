@@ -523,7 +523,7 @@ def advance(b, p, w, t, t_end, max_steps, counters, fault, bounds):
         if largest_closing(b.x, b.y, nl.x_ref, nl.y_ref, bounds) >= p.skin:
             nl = neighbour_list(b, p, w.traps.core, nl.idx.size + nl.idx.size // 4 + 64, bounds)  # one pass
             counters[C_REBUILDS] += 1
-        if singletons and not fresh:  # (only the centres move: the same values, 2.5 -> ~1 us at N = 700)
+        if singletons and not fresh:  # (only the centres move: the same values; 2.67 -> 0.71 us at N = 700)
             singleton_centres(b, r, bounds)
         else:
             cluster_geometry(b, b.x, b.y, r, singletons, bounds)
