@@ -28,7 +28,9 @@ from claysed.engine.neighbours import LUB_BETA, LUB_DBETA, LUB_DIST, LUB_RATE, m
 def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
     """Rows lo..hi-1 of the half list at positions (x, y): add the force on i of each
     listed pair (i, j) to fx[i], fy[i], store the force on j in nl.pfx[t], nl.pfy[t] and
-    the pair's capture code in capture[t].  Returns (largest relaxation rate, captures,
+    the pair's capture code in capture[t] (only where a pair can bond here: with the step
+    control, not in Brownian mode or fixed steps without bonding, where every code is the
+    CAPTURE_NONE a new list starts with).  Returns (largest relaxation rate, captures,
     smallest gap, its pair index or -1)."""
     radius, psi, label, start, idx, pfx, pfy, gaps = b.radius, b.psi, b.label, nl.start, nl.idx, nl.pfx, nl.pfy, nl.gap
     # no step control to feed: fixed-step mode without bonding, and Brownian mode
@@ -37,7 +39,8 @@ def _pair_rows(lo, hi, b, x, y, mobility, nl, p, fx, fy, capture):
     for i in range(lo, hi):
         for t in range(start[i], start[i + 1]):
             j = idx[t]
-            capture[t] = CAPTURE_NONE
+            if need_slope:  # (only then can a pair's code be other than CAPTURE_NONE, which a new
+                capture[t] = CAPTURE_NONE  # list holds: Brownian mode skips the store, 1 of 21 us at N = 700)
             pfx[t] = 0.0
             pfy[t] = 0.0
             gaps[t] = np.inf
