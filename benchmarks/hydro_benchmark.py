@@ -49,24 +49,33 @@ def _config(ionic_strength: float, duration: float, brownian: bool, options: dic
                         "numerics": {"duration": duration, "frame_interval": min(0.1, duration)}})
 
 
+def _records(cfg):
+    """The kernels' records (Params, Bodies, Work) of ``cfg``'s initial state, as ``simulate`` makes them."""
+    import numpy as np
+
+    from claysed.engine.initial import make_initial_state
+    from claysed.engine.run import _setup
+
+    initial = make_initial_state(cfg)
+    n = initial.radius.size
+    x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
+    p, b, w, _ = _setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_), np.full(n, np.nan))
+    return p, b, w
+
+
 def interleaved(args, brownian: bool) -> None:
     """The runs with and without the options, frame by frame in turns (see the docstring)."""
     import numpy as np
 
     from claysed.engine import brownian as bd
     from claysed.engine import heun, state
-    from claysed.engine.initial import make_initial_state
-    from claysed.engine.run import _setup, force_chunks, frame_times
+    from claysed.engine.run import force_chunks, frame_times
 
     runs, cpu = {}, {name: 0.0 for name in OPTIONS}
     for name, options in OPTIONS.items():
         cfg = _config(args.ionic_strength, args.duration, brownian, options)
-        initial = make_initial_state(cfg)
-        n = initial.radius.size
-        x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
-        p, b, w, _ = _setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_),
-                            np.full(n, np.nan))
-        runs[name] = (b, p, w, np.zeros(state.NUM_COUNTERS, np.int64), np.zeros(5), force_chunks(n, 1))
+        p, b, w = _records(cfg)
+        runs[name] = (b, p, w, np.zeros(state.NUM_COUNTERS, np.int64), np.zeros(5), force_chunks(b.x.size, 1))
     integrator = bd.advance if brownian else heun.advance
     times = frame_times(args.duration, cfg.numerics.frame_interval)
     for k in range(1, times.size):
@@ -103,15 +112,12 @@ def same_states(args, brownian: bool) -> None:
 
     from claysed.engine import brownian as bd
     from claysed.engine import heun, state
-    from claysed.engine.initial import make_initial_state
-    from claysed.engine.run import _setup, force_chunks, frame_times
+    from claysed.engine.run import force_chunks, frame_times
 
     integrator = bd.advance if brownian else heun.advance
     cfg = _config(args.ionic_strength, args.duration, brownian, OPTIONS["on"])
-    initial = make_initial_state(cfg)
-    n = initial.radius.size
-    x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
-    p_on, b0, w0, _ = _setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_), np.full(n, np.nan))
+    p_on, b0, w0 = _records(cfg)
+    n = b0.x.size
     # one Params per option set; every run and branch uses a Work made with the hydrodynamics
     # arrays (unused with the options off), so a branch can take either
     params = {"on": p_on, "off": p_on._replace(lubrication=False, cluster_hydro=False)}

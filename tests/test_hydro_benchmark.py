@@ -16,8 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from claysed.engine import brownian, state
-from claysed.engine.initial import make_initial_state
-from claysed.engine.run import _setup, force_chunks
+from claysed.engine.run import force_chunks
 
 BENCHMARK = Path(__file__).resolve().parents[1] / "benchmarks" / "hydro_benchmark.py"
 
@@ -38,12 +37,8 @@ def _arrays(record):
 
 def test_branch_copies_are_complete_and_independent():
     bench = _benchmark()
-    cfg = bench._config(1.0, 0.02, True, bench.OPTIONS["on"], particles=80)
-    initial = make_initial_state(cfg)
-    n = initial.radius.size
-    x, y = initial.x.astype(np.float64).copy(), initial.y.astype(np.float64).copy()
-    p, b, w, _ = _setup(cfg, initial, x, y, np.arange(n, dtype=np.int64), np.ones(n, np.bool_), np.full(n, np.nan))
-    counters, fault, bounds = np.zeros(state.NUM_COUNTERS, np.int64), np.zeros(5), force_chunks(n, 1)
+    p, b, w = bench._records(bench._config(1.0, 0.02, True, bench.OPTIONS["on"], particles=80))
+    counters, fault, bounds = np.zeros(state.NUM_COUNTERS, np.int64), np.zeros(5), force_chunks(b.x.size, 1)
     status, _ = brownian.advance(b, p, w, 0.0, 0.01, 2_000_000_000, counters, fault, bounds)
     assert status == 0 and counters[state.C_PRIMARY] > 0  # clusters, so the rigid-body arrays are in use
 
