@@ -157,4 +157,5 @@ def test_barrier_candidates_are_the_pairs_whose_gap_ends_below_the_reach(bounds)
     assert 20 < want.size < idx.size // 4
     got = _candidates(x, y, radius, label, mobile, start, idx, reach, box, True, 1.0, False, gap0, moved,
                       np.array(bounds))
-    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(got[:, 0], want)
+    np.testing.assert_array_equal(got[:, 1], row_of[want])

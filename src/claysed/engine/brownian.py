@@ -29,7 +29,7 @@ from claysed.engine.clusters import (all_single, close_to_gap, cluster_geometry,
                                      singleton_centres)
 from claysed.engine.faults import FAULT_BORN_PENETRATION, FAULT_STEP_LIMIT, OK, check_domain, check_finite, record
 from claysed.engine.hydro import begin, kirkwood_riseman_noise, lubricate_kicks, lubrication_beta
-from claysed.engine.neighbours import largest_closing, max_displacement_sq, min_image, neighbour_list, pair_of
+from claysed.engine.neighbours import largest_closing, max_displacement_sq, min_image, neighbour_list
 from claysed.engine.paircache import S_PROBABILITIES, S_WELLS, V_PROBABILITY, V_WELL, slot_of
 from claysed.engine.pairs import pair_forces
 from claysed.engine.rng import (STREAM_DECISION, STREAM_MOTION, STREAM_ROTATION, normal_pair, normals4, normals4_pair,
@@ -261,19 +261,22 @@ def _gap(x, y, radius, i, j, p):
 
 
 @numba.njit(cache=True, inline="always")
-def _entered(x, y, x0, y0, radius, mobility, i, j, dt, step, p):
+def _entered(x, y, x0, y0, g0, radius, mobility, i, j, dt, step, p):
     """Did the pair reach the inner gap during the step (from x0, y0 to x, y)?  Yes if its
     gap ends inside; if it starts and ends outside, with the Brownian-bridge probability
     exp(-(g0 - h_q)(g1 - h_q) / (D dt)) that the path dipped inside between (D: the pair's
     relative diffusivity along the line of centres, kT times the summed mobilities, over
     the Honig factor at the inner gap with lubrication).
+    ``g0``: its gap at x0, y0 as the step's force pass left it (nl.gap, the same bits), or
+    inf where that pass skipped the pair, and the gap is computed here.
     Random numbers are drawn only for pairs that may have entered.  (Arrays, not the
     records, and inlined: this runs for every candidate pair of every step, and a call
     that passes arrays costs ~45 ns of reference counting, more than the test itself.)"""
     g1 = _gap(x, y, radius, i, j, p)
     if g1 < p.inner_gap:
         return True
-    g0 = _gap(x0, y0, radius, i, j, p)
+    if g0 == np.inf:
+        g0 = _gap(x0, y0, radius, i, j, p)
     if g0 < p.inner_gap:  # left the zone during the step (after a release): no entry
         return False
     diffusion = p.kT * (mobility[i] + mobility[j]) * dt
@@ -375,7 +378,8 @@ def release_traps(b, p, w, t, counters, fault):
 def _candidate_rows(lo, hi, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y,
                     gap0, moved):
     """The candidates of rows lo..hi-1 (:func:`_candidates`), written in list order from
-    out[start[lo]] on (the rows' own pair slots, so chunks never overlap); returns their count.
+    out[start[lo]] on (the rows' own pair slots, so chunks never overlap), each as its pair
+    index and row; returns their count.
     (One flat loop over the rows' pairs, the row i of a pair found only for the few that
     pass the gap0 test: a loop per row mispredicted its exit at most of a large system's
     short rows, 7.2 against 1.9 ns a particle at N = 70,000.)"""
@@ -396,7 +400,7 @@ def _candidate_rows(lo, hi, out, x, y, radius, label, mobile, start, idx, reach,
         if dist_sq > outer * outer * (1.0 + 1e-12):  # clearly outside: skip the square root
             continue
         if math.sqrt(dist_sq) - radius[i] - radius[j] < reach:
-            out[count] = t
+            out[count, 0], out[count, 1] = t, i
             count += 1
     return count - start[lo]
 
@@ -415,7 +419,7 @@ def _candidates_chunked(bounds, out, x, y, radius, label, mobile, start, idx, re
     for c in range(1, chunks):
         first = start[bounds[c]]
         for k in range(counts[c]):  # forward: the target never lies past the source
-            out[total + k] = out[first + k]
+            out[total + k, 0], out[total + k, 1] = out[first + k, 0], out[first + k, 1]
         total += counts[c]
     return total
 
@@ -423,14 +427,15 @@ def _candidates_chunked(bounds, out, x, y, radius, label, mobile, start, idx, re
 @numba.njit(cache=True)
 def _candidates(x, y, radius, label, mobile, start, idx, reach, box_w, periodic, box_h, periodic_y, gap0, moved,
                 bounds):
-    """Pair indices t of the listed pairs of two clusters, not both deposited, whose gap
-    ends below ``reach``: the only pairs that may have reached the inner gap (one pass
+    """Rows (t, i): the pair index t and row i of the listed pairs of two clusters, not
+    both deposited, whose gap ends below ``reach`` (the row carried, not searched for again
+    in ``start``): the only pairs that may have reached the inner gap (one pass
     over plain arrays; the decisions then look at these few).  ``gap0`` holds each pair's
     gap at the step's start and ``moved`` bounds how much a gap can have shrunk since (twice
     the largest displacement): a pair with gap0 >= reach + moved is skipped unread.  Rows
     run in the parallel chunks of ``bounds`` when there is more than one; the candidates
     come in list order either way."""
-    out = np.empty(idx.size, np.int64)
+    out = np.empty((idx.size, 2), np.int64)
     if bounds.size > 2:
         count = _candidates_chunked(bounds, out, x, y, radius, label, mobile, start, idx, reach, box_w, periodic,
                                     box_h, periodic_y, gap0, moved)
@@ -475,11 +480,12 @@ def barrier_decisions(b, p, w, nl, t, dt, step, counters, fault, singletons, mem
         moved = np.inf
     near = _candidates(b.x, b.y, b.radius, b.label, b.mobile, nl.start, nl.idx, reach, p.box_w, p.periodic,
                        p.box_h, p.periodic_y, nl.gap, moved, bounds)
-    for k in near:
-        i, j = pair_of(nl.start, nl.idx, k)
+    for c in range(near.shape[0]):
+        k, i = near[c, 0], near[c, 1]
+        j = nl.idx[k]
         if b.label[i] == b.label[j]:  # merged by an earlier decision of this step
             continue
-        if not _entered(b.x, b.y, w.xp, w.yp, b.radius, w.rig.mobility, i, j, dt, step, p):
+        if not _entered(b.x, b.y, w.xp, w.yp, nl.gap[k], b.radius, w.rig.mobility, i, j, dt, step, p):
             continue
         lone = not bonded and (singletons or (members[b.label[i]] == 1 and members[b.label[j]] == 1))
         status, made = _decide(b, p, w, i, j, t, dt, step, counters, fault, lone)

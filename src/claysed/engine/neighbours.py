@@ -142,8 +142,11 @@ def _scan_pairs(t_lo, t_hi, end, limit, x, y, radius, label, box_w, periodic, re
     Appends the pairs (lower index, higher index) at lo_out, hi_out[end:limit] and returns
     the new end, or -1 if they did not fit.  A candidate is written before it is tested and
     kept by advancing ``end``: no branch on the test.  The gap is computed from the lower
-    index, as every pass that reads the list computes it.  (The test is written out in the
-    loop: a call passing the arrays cost more than the test.)"""
+    index, as every pass that reads the list computes it.  The test compares squared
+    distances, and takes the gap's square root only within 10^-12 of the edge, where
+    rounding could tell them apart: the same pairs as the gap test, without a square root
+    per candidate (at N = 700 a build took 44 against 54-57 us).  (The test is written out
+    in the loop: a call passing the arrays cost more than the test.)"""
     # with two periodic bands the next band of the second is the first: each pair of bands once
     next_bands = ncy - 1 if (not periodic_y or ncy <= 2) else ncy
     whole = periodic and 2 * m + 1 >= ncx
@@ -172,7 +175,11 @@ def _scan_pairs(t_lo, t_hi, end, limit, x, y, radius, label, box_w, periodic, re
                 dy = min_image(y[hi] - y[lo], box_h, periodic_y)
                 lo_out[end] = lo
                 hi_out[end] = hi
-                end += (label[lo] != label[hi]) & (math.sqrt(dx * dx + dy * dy) - radius[lo] - radius[hi] < reach)
+                dist_sq, outer = dx * dx + dy * dy, radius[lo] + radius[hi] + reach
+                near = dist_sq < outer * outer * (1.0 - 1e-12)
+                if dist_sq >= outer * outer * (1.0 - 1e-12) and dist_sq <= outer * outer * (1.0 + 1e-12):
+                    near = math.sqrt(dist_sq) - radius[lo] - radius[hi] < reach  # (at the edge: the gap's own test)
+                end += (label[lo] != label[hi]) & near
     return end
 
 
