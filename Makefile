@@ -7,6 +7,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.claysed-installed
 CORES  ?= 2
+TEST_WORKERS ?= 2
 export PATH := $(abspath $(BIN)):$(PATH)
 
 .PHONY: study test env lock report clean-results
@@ -27,9 +28,11 @@ study: $(STAMP)
 report: $(STAMP)
 	$(BIN)/snakemake --cores 1 --report results/report.html
 
-## Run the test suite (fails on any failure, and on "no tests collected").
+## Run the test suite (fails on any failure, and on "no tests collected") in TEST_WORKERS
+## pytest-xdist processes, whole test files per worker (tests/conftest.py: each worker's
+## own Numba cache).  `make test TEST_WORKERS=0` runs it in this process, serially.
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist loadfile)
 
 ## Re-resolve the pinned versions: a fresh environment from the unpinned ranges in
 ## pyproject.toml, then `pip freeze` into requirements/constraints.txt.
