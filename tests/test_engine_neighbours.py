@@ -159,3 +159,40 @@ def test_barrier_candidates_are_the_pairs_whose_gap_ends_below_the_reach(bounds)
                       np.array(bounds))
     np.testing.assert_array_equal(got[:, 0], want)
     np.testing.assert_array_equal(got[:, 1], row_of[want])
+
+
+def test_pairs_at_the_reach_are_listed_by_the_gap_test():
+    """The build compares squared distances and takes the square root only within 10^-12
+    of the edge: pairs placed at gaps within a few 10^-13 of the reach (the band where the
+    two tests could disagree) are listed exactly when the gap, computed as every pass over
+    the list computes it (sqrt(dx^2 + dy^2) - r_lo - r_hi, dx = x_hi - x_lo), is below it."""
+    import math
+
+    rng = np.random.default_rng(5)
+    reach, pairs = 1.2e-6, 400
+    r = rng.uniform(0.025e-6, 0.5e-6, (pairs, 2))
+    theta = rng.uniform(0.0, 2.0 * np.pi, pairs)
+    # the distance's relative offset from r1 + r2 + reach: within rounding of the edge for
+    # half of the pairs (where a bare squared-distance test misjudges some), 3e-13 for the rest
+    rel = rng.uniform(-1.0, 1.0, pairs) * np.where(np.arange(pairs) % 2 == 0, 1e-15, 3e-13)
+    x, y, radius = np.empty(2 * pairs), np.empty(2 * pairs), r.ravel()
+    for k in range(pairs):  # each pair alone in its own 20 um square
+        x[2 * k], y[2 * k] = 20e-6 * (k % 20) + 5e-6, 20e-6 * (k // 20) + 5e-6
+        dist = r[k, 0] + r[k, 1] + reach * (1.0 + rel[k])
+        x[2 * k + 1], y[2 * k + 1] = x[2 * k] + dist * math.cos(theta[k]), y[2 * k] + dist * math.sin(theta[k])
+    start, idx = neighbours.build_neighbours(x, y, radius, np.arange(2 * pairs), 400e-6, False, reach, 400e-6, False)
+    got = {(i, int(j)) for i in range(x.size) for j in idx[start[i]:start[i + 1]]}
+    want, band, bare = set(), 0, 0
+    for k in range(pairs):
+        lo, hi = 2 * k, 2 * k + 1
+        dx, dy = x[hi] - x[lo], y[hi] - y[lo]
+        near = math.sqrt(dx * dx + dy * dy) - radius[lo] - radius[hi] < reach
+        if near:
+            want.add((lo, hi))
+        outer = radius[lo] + radius[hi] + reach
+        band += abs(dx * dx + dy * dy - outer * outer) <= 1e-12 * outer * outer
+        bare += (dx * dx + dy * dy < outer * outer) != near
+    assert pairs // 4 < len(want) < 3 * pairs // 4  # both sides of the edge
+    assert band > pairs // 4  # the square-root fallback decides these
+    assert bare > 0  # and without it some would be misjudged
+    assert got == want

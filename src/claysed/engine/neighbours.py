@@ -145,7 +145,7 @@ def _scan_pairs(t_lo, t_hi, end, limit, x, y, radius, label, box_w, periodic, re
     index, as every pass that reads the list computes it.  The test compares squared
     distances, and takes the gap's square root only within 10^-12 of the edge, where
     rounding could tell them apart: the same pairs as the gap test, without a square root
-    per candidate (at N = 700 a build took 44 against 54-57 us).  (The test is written out
+    per candidate (at N = 700 a build took 44-51 against 54-59 us).  (The test is written out
     in the loop: a call passing the arrays cost more than the test.)"""
     # with two periodic bands the next band of the second is the first: each pair of bands once
     next_bands = ncy - 1 if (not periodic_y or ncy <= 2) else ncy
