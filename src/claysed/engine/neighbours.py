@@ -177,7 +177,7 @@ def _scan_pairs(t_lo, t_hi, end, limit, x, y, radius, label, box_w, periodic, re
                 hi_out[end] = hi
                 dist_sq, outer = dx * dx + dy * dy, radius[lo] + radius[hi] + reach
                 near = dist_sq < outer * outer * (1.0 - 1e-12)
-                if dist_sq >= outer * outer * (1.0 - 1e-12) and dist_sq <= outer * outer * (1.0 + 1e-12):
+                if not near and dist_sq <= outer * outer * (1.0 + 1e-12):
                     near = math.sqrt(dist_sq) - radius[lo] - radius[hi] < reach  # (at the edge: the gap's own test)
                 end += (label[lo] != label[hi]) & near
     return end
